@@ -1,0 +1,368 @@
+//! Canonical constructors: every expression is built through these, so the
+//! invariants listed in [`super::arena`] hold for every id in a context.
+
+use super::arena::{Context, ExprId, Factors, Func, View};
+use super::error::EngineError;
+use super::rational::Rational;
+
+impl Context {
+    /// The canonical sum of `terms`.
+    pub fn add(&mut self, terms: &[ExprId]) -> ExprId {
+        let mut acc: Vec<(ExprId, Rational)> = Vec::with_capacity(terms.len());
+        let mut constant = Rational::ZERO;
+        for &t in terms {
+            self.collect_term(t, &mut acc, &mut constant);
+        }
+        self.finish_sum(acc, constant)
+    }
+
+    /// `a + b`.
+    pub fn add2(&mut self, a: ExprId, b: ExprId) -> ExprId {
+        self.add(&[a, b])
+    }
+
+    /// `a - b`.
+    pub fn sub(&mut self, a: ExprId, b: ExprId) -> ExprId {
+        let nb = self.neg(b);
+        self.add(&[a, nb])
+    }
+
+    /// `-a`.
+    pub fn neg(&mut self, a: ExprId) -> ExprId {
+        self.scale(a, &Rational::integer(-1))
+    }
+
+    /// `r * a`, distributing over a sum.
+    pub fn scale(&mut self, a: ExprId, r: &Rational) -> ExprId {
+        let c = self.num(r.clone());
+        self.mul(&[c, a])
+    }
+
+    fn collect_term(&mut self, t: ExprId, acc: &mut Vec<(ExprId, Rational)>, constant: &mut Rational) {
+        match self.view(t) {
+            View::Num(r) => *constant = constant.add(r),
+            View::Add(ch) => {
+                for i in 0..ch.len() {
+                    let c = match self.view(t) {
+                        View::Add(ch) => ch[i],
+                        _ => unreachable!(),
+                    };
+                    self.collect_term(c, acc, constant);
+                }
+            }
+            _ => {
+                let (coeff, rest) = self.split_coeff(t);
+                let coeff = coeff.clone();
+                let rest = match rest {
+                    Factors::One(e) => e,
+                    Factors::Slice(s) if s.len() == 1 => s[0],
+                    Factors::Slice(s) => {
+                        if coeff.is_one() {
+                            t
+                        } else {
+                            let s = s.to_vec();
+                            self.mul_node(&s)
+                        }
+                    }
+                };
+                acc.push((rest, coeff));
+            }
+        }
+    }
+
+    fn finish_sum(&mut self, mut acc: Vec<(ExprId, Rational)>, constant: Rational) -> ExprId {
+        if acc.len() > 1 {
+            acc.sort_by(|a, b| self.cmp(a.0, b.0));
+        }
+        let mut out: Vec<ExprId> = Vec::with_capacity(acc.len() + 1);
+        if !constant.is_zero() {
+            out.push(self.num(constant));
+        }
+        let mut i = 0;
+        while i < acc.len() {
+            let rest = acc[i].0;
+            let mut c = acc[i].1.clone();
+            let mut j = i + 1;
+            while j < acc.len() && acc[j].0 == rest {
+                c = c.add(&acc[j].1);
+                j += 1;
+            }
+            if !c.is_zero() {
+                let term = self.with_coeff(rest, &c);
+                out.push(term);
+            }
+            i = j;
+        }
+        match out.len() {
+            0 => self.zero(),
+            1 => out[0],
+            _ => self.add_node(&out),
+        }
+    }
+
+    /// `c * rest` for a coefficient-free `rest` (no distribution).
+    fn with_coeff(&mut self, rest: ExprId, c: &Rational) -> ExprId {
+        if c.is_one() {
+            return rest;
+        }
+        let cn = self.num(c.clone());
+        let mut f = vec![cn];
+        match self.view(rest) {
+            View::Mul(ch) => f.extend_from_slice(ch),
+            _ => f.push(rest),
+        }
+        self.mul_node(&f)
+    }
+
+    /// The canonical product of `factors`.
+    pub fn mul(&mut self, factors: &[ExprId]) -> ExprId {
+        let mut coeff = Rational::ONE;
+        let mut pairs: Vec<(ExprId, Rational)> = Vec::with_capacity(factors.len() + 2);
+        for &f in factors {
+            self.collect_factor(f, &mut coeff, &mut pairs);
+        }
+        loop {
+            if coeff.is_zero() {
+                return self.zero();
+            }
+            if pairs.len() > 1 {
+                pairs.sort_by(|a, b| self.cmp_base(a.0, b.0));
+            }
+            // Merge equal bases. A merged factor whose power simplifies further
+            // (a number, an integer power of a product or of a power) is rebuilt
+            // through `pow` and flattened again; everything else is final.
+            let mut kept: Vec<(ExprId, Rational)> = Vec::with_capacity(pairs.len());
+            let mut redo: Vec<ExprId> = Vec::new();
+            let mut i = 0;
+            while i < pairs.len() {
+                let base = pairs[i].0;
+                let mut e = pairs[i].1.clone();
+                let mut j = i + 1;
+                while j < pairs.len() && pairs[j].0 == base {
+                    e = e.add(&pairs[j].1);
+                    j += 1;
+                }
+                i = j;
+                if e.is_zero() {
+                    continue;
+                }
+                let suspect = matches!(self.view(base), View::Num(_) | View::Mul(_) | View::Pow(..));
+                if suspect {
+                    if let Ok(p) = self.pow(base, e.clone()) {
+                        let unchanged = match self.view(p) {
+                            View::Pow(b2, e2) => b2 == base && *e2 == e,
+                            _ => p == base && e.is_one(),
+                        };
+                        if !unchanged {
+                            redo.push(p);
+                            continue;
+                        }
+                    }
+                }
+                kept.push((base, e));
+            }
+            pairs = kept;
+            if redo.is_empty() {
+                break;
+            }
+            for p in redo {
+                self.collect_factor(p, &mut coeff, &mut pairs);
+            }
+        }
+        if coeff.is_zero() {
+            return self.zero();
+        }
+        let mut nodes: Vec<ExprId> = Vec::with_capacity(pairs.len() + 1);
+        for (b, e) in &pairs {
+            let f = if e.is_one() { *b } else { self.pow_node(*b, e.clone()) };
+            nodes.push(f);
+        }
+        if nodes.is_empty() {
+            return self.num(coeff);
+        }
+        if nodes.len() == 1 && coeff.is_one() {
+            return nodes[0];
+        }
+        if nodes.len() == 1 && matches!(self.view(nodes[0]), View::Add(_)) {
+            // Distribute a number over a sum.
+            let terms: Vec<ExprId> = match self.view(nodes[0]) {
+                View::Add(ch) => ch.to_vec(),
+                _ => unreachable!(),
+            };
+            let scaled: Vec<ExprId> = terms
+                .iter()
+                .map(|&t| {
+                    let (c, rest) = self.split_coeff(t);
+                    let c = c.mul(&coeff);
+                    let rest = rest.as_slice().to_vec();
+                    self.term_from(&c, &rest)
+                })
+                .collect();
+            return self.add(&scaled);
+        }
+        if !coeff.is_one() {
+            let c = self.num(coeff);
+            nodes.insert(0, c);
+        }
+        self.mul_node(&nodes)
+    }
+
+    /// A term `c * f1 * f2 ...` from a coefficient and canonical sorted factors.
+    fn term_from(&mut self, c: &Rational, factors: &[ExprId]) -> ExprId {
+        if c.is_zero() {
+            return self.zero();
+        }
+        match factors.len() {
+            0 => self.num(c.clone()),
+            1 if c.is_one() => factors[0],
+            _ => {
+                let mut f = Vec::with_capacity(factors.len() + 1);
+                if !c.is_one() {
+                    f.push(self.num(c.clone()));
+                }
+                f.extend_from_slice(factors);
+                self.mul_node(&f)
+            }
+        }
+    }
+
+    fn collect_factor(&mut self, f: ExprId, coeff: &mut Rational, pairs: &mut Vec<(ExprId, Rational)>) {
+        match self.view(f) {
+            View::Num(r) => *coeff = coeff.mul(r),
+            View::Mul(ch) => {
+                let ch = ch.to_vec();
+                for c in ch {
+                    self.collect_factor(c, coeff, pairs);
+                }
+            }
+            View::Pow(b, e) => {
+                let e = e.clone();
+                pairs.push((b, e));
+            }
+            _ => pairs.push((f, Rational::ONE)),
+        }
+    }
+
+    /// `a * b`.
+    pub fn mul2(&mut self, a: ExprId, b: ExprId) -> ExprId {
+        self.mul(&[a, b])
+    }
+
+    /// `a / b`.
+    pub fn div(&mut self, a: ExprId, b: ExprId) -> Result<ExprId, EngineError> {
+        let inv = self.pow(b, Rational::integer(-1))?;
+        Ok(self.mul(&[a, inv]))
+    }
+
+    /// `1 / b`.
+    pub fn inv(&mut self, b: ExprId) -> Result<ExprId, EngineError> {
+        self.pow(b, Rational::integer(-1))
+    }
+
+    /// `b^k` for a non-negative integer `k` (never fails).
+    pub fn powi(&mut self, b: ExprId, k: u32) -> ExprId {
+        self.pow(b, Rational::integer(k as i64))
+            .expect("non-negative integer powers cannot divide by zero")
+    }
+
+    /// `sqrt(b) = b^(1/2)`.
+    pub fn sqrt(&mut self, b: ExprId) -> Result<ExprId, EngineError> {
+        self.pow(b, Rational::new(1, 2).expect("nonzero"))
+    }
+
+    /// The canonical `base ^ exp`.
+    pub fn pow(&mut self, base: ExprId, exp: Rational) -> Result<ExprId, EngineError> {
+        if exp.is_zero() {
+            return Ok(self.one());
+        }
+        if exp.is_one() {
+            return Ok(base);
+        }
+        match self.view(base) {
+            View::Num(r) => {
+                let r = r.clone();
+                if r.is_zero() {
+                    return if exp.is_negative() {
+                        Err(EngineError::DivisionByZero)
+                    } else {
+                        Ok(self.zero())
+                    };
+                }
+                if let Some(k) = exp.to_i64() {
+                    let v = r.powi(k).ok_or(EngineError::DivisionByZero)?;
+                    return Ok(self.num(v));
+                }
+                if let (Some(p), Some(q)) = (
+                    num_traits::ToPrimitive::to_i64(&exp.numer()),
+                    num_traits::ToPrimitive::to_u32(&exp.denom()),
+                ) {
+                    if let Some(root) = r.exact_root(q) {
+                        let v = root.powi(p).ok_or(EngineError::DivisionByZero)?;
+                        return Ok(self.num(v));
+                    }
+                }
+                Ok(self.pow_node(base, exp))
+            }
+            View::Pow(b, e) => {
+                if exp.is_integer() {
+                    let e2 = e.mul(&exp);
+                    self.pow(b, e2)
+                } else {
+                    Ok(self.pow_node(base, exp))
+                }
+            }
+            View::Mul(ch) if exp.is_integer() => {
+                let ch = ch.to_vec();
+                let mut parts = Vec::with_capacity(ch.len());
+                for c in ch {
+                    parts.push(self.pow(c, exp.clone())?);
+                }
+                Ok(self.mul(&parts))
+            }
+            _ => Ok(self.pow_node(base, exp)),
+        }
+    }
+
+
+    /// `sin(a)`, with `sin(0) = 0` and `sin(-x) = -sin(x)`.
+    pub fn sin(&mut self, a: ExprId) -> ExprId {
+        if self.is_zero(a) {
+            return self.zero();
+        }
+        if self.leading_negative(a) {
+            let na = self.neg(a);
+            let s = self.fun_node(Func::Sin, na);
+            return self.neg(s);
+        }
+        self.fun_node(Func::Sin, a)
+    }
+
+    /// `cos(a)`, with `cos(0) = 1` and `cos(-x) = cos(x)`.
+    pub fn cos(&mut self, a: ExprId) -> ExprId {
+        if self.is_zero(a) {
+            return self.one();
+        }
+        if self.leading_negative(a) {
+            let na = self.neg(a);
+            return self.fun_node(Func::Cos, na);
+        }
+        self.fun_node(Func::Cos, a)
+    }
+
+    /// `f(a)` for an elementary function.
+    pub fn fun(&mut self, f: Func, a: ExprId) -> ExprId {
+        match f {
+            Func::Sin => self.sin(a),
+            Func::Cos => self.cos(a),
+        }
+    }
+
+    /// Whether the first term of `a` has a negative coefficient.
+    pub fn leading_negative(&self, a: ExprId) -> bool {
+        let first = match self.view(a) {
+            View::Add(ch) => ch[0],
+            _ => a,
+        };
+        self.split_coeff(first).0.is_negative()
+    }
+}

@@ -1,0 +1,162 @@
+//! Worked examples of the engine, one line each: `check!(input => expected)`
+//! parses both sides in one context and asserts equal ids after the stated
+//! operation.
+
+use whipple_derivation::engine::{Context, Orders, Scale, Series};
+
+/// `check!(ctx, op, "input" => "expected")` with `op` one of `id`, `expand`,
+/// `simplify`, or `d(var)`.
+macro_rules! check {
+    ($ctx:ident, id, $a:expr => $b:expr) => {{
+        let a = $ctx.parse($a).unwrap();
+        let b = $ctx.parse($b).unwrap();
+        assert_eq!(a, b, "{} => {} (got {})", $a, $b, $ctx.to_text(a));
+    }};
+    ($ctx:ident, expand, $a:expr => $b:expr) => {{
+        let a = $ctx.parse($a).unwrap();
+        let a = $ctx.expand(a);
+        let b = $ctx.parse($b).unwrap();
+        assert_eq!(a, b, "{} => {} (got {})", $a, $b, $ctx.to_text(a));
+    }};
+    ($ctx:ident, simplify, $a:expr => $b:expr) => {{
+        let a = $ctx.parse($a).unwrap();
+        let a = $ctx.simplify(a);
+        let b = $ctx.parse($b).unwrap();
+        let b = $ctx.simplify(b);
+        assert_eq!(a, b, "{} => {} (got {})", $a, $b, $ctx.to_text(a));
+    }};
+    ($ctx:ident, d($v:expr), $a:expr => $b:expr) => {{
+        let a = $ctx.parse($a).unwrap();
+        let v = $ctx.parse($v).unwrap();
+        let d = $ctx.diff(a, v);
+        let d = $ctx.expand(d);
+        let b = $ctx.parse($b).unwrap();
+        let b = $ctx.expand(b);
+        assert_eq!(d, b, "d({}, {}) => {} (got {})", $a, $v, $b, $ctx.to_text(d));
+    }};
+}
+
+#[test]
+fn canonical_forms() {
+    let mut c = Context::new();
+    check!(c, id, "x + y" => "y + x");
+    check!(c, id, "2*x + 3*x" => "5*x");
+    check!(c, id, "x*x^2" => "x^3");
+    check!(c, id, "x - x" => "0");
+    check!(c, id, "x + y - (x + y)" => "0");
+    check!(c, id, "2*(x + y)" => "2*x + 2*y");
+    check!(c, id, "(x*y)^2" => "x^2*y^2");
+    check!(c, id, "(x^2)^3" => "x^6");
+    check!(c, id, "sqrt(x)*sqrt(x)" => "x");
+    check!(c, id, "sqrt(9/4)" => "3/2");
+    check!(c, id, "0.6*x" => "3/5*x");
+    check!(c, id, "x/x" => "1");
+    check!(c, id, "sin(-x)" => "-sin(x)");
+    check!(c, id, "cos(-x)" => "cos(x)");
+    check!(c, id, "sin(0)" => "0");
+    check!(c, id, "dot(q)" => "q'");
+    check!(c, id, "dot(q*q)" => "2*q*q'");
+    check!(c, id, "1/(a*b)" => "a^-1*b^(-1)");
+}
+
+#[test]
+fn expansion() {
+    let mut c = Context::new();
+    check!(c, expand, "(x + 1)^2" => "x^2 + 2*x + 1");
+    check!(c, expand, "(a + b)*(a - b)" => "a^2 - b^2");
+    check!(c, expand, "x*(y + z) - x*y" => "x*z");
+    check!(c, expand, "(a + b)^3 - (a^3 + 3*a^2*b + 3*a*b^2 + b^3)" => "0");
+}
+
+#[test]
+fn trigonometric_normal_form() {
+    let mut c = Context::new();
+    check!(c, simplify, "sin(2*a) - 2*sin(a)*cos(a)" => "0");
+    check!(c, simplify, "sin(lambda)^2 + cos(lambda)^2" => "1");
+    check!(c, simplify, "cos(2*a)" => "cos(a)^2 - sin(a)^2");
+    check!(c, simplify, "sin(a + b)" => "sin(a)*cos(b) + cos(a)*sin(b)");
+    check!(c, simplify, "sin(a)^3 + sin(a)*cos(a)^2" => "sin(a)");
+}
+
+#[test]
+fn derivatives() {
+    let mut c = Context::new();
+    check!(c, d("x"), "x*x" => "2*x");
+    check!(c, d("x"), "sin(x^2)" => "2*x*cos(x^2)");
+    check!(c, d("x"), "sqrt(x)" => "1/(2*sqrt(x))");
+    check!(c, d("q'"), "q'^2*q" => "2*q'*q");
+    check!(c, d("a"), "1/(a + b)" => "-1/(a + b)^2");
+    let e = c.parse("sin(q)*p'").unwrap();
+    let d = c.dt(e);
+    check_eq(&mut c, d, "cos(q)*q'*p' + sin(q)*p''");
+}
+
+fn check_eq(c: &mut Context, got: whipple_derivation::engine::ExprId, want: &str) {
+    let w = c.parse(want).unwrap();
+    assert_eq!(c.expand(got), c.expand(w), "got {}", c.to_text(got));
+}
+
+fn small_orders(c: &mut Context, names: &[&str]) -> Orders {
+    let mut o = Orders::new();
+    for n in names {
+        let q = c.coordinate(n);
+        o.coordinate(q, Scale::Small);
+    }
+    o
+}
+
+#[test]
+fn implicit_solve_to_third_order() {
+    let mut c = Context::new();
+    let orders = small_orders(&mut c, &["x", "y"]);
+    let mut s = Series::new(orders);
+    let f = c.parse("y + x*y + x^2").unwrap();
+    let y = c.parse("y").unwrap();
+    let sol = s.solve_implicit(&mut c, f, y, 3).unwrap();
+    check_eq(&mut c, sol, "-x^2 + x^3");
+}
+
+#[test]
+fn three_small_rotations_to_second_order() {
+    // Rz(a) Ry(b) Rx(c) about small angles, to second order, against the
+    // product of the second-order expansions written by hand.
+    let mut c = Context::new();
+    let orders = small_orders(&mut c, &["a", "b", "cc"]);
+    let mut s = Series::new(orders);
+    let e = c.parse("cos(a)*cos(b)*cos(cc) + sin(a)*sin(b)*sin(cc)").unwrap();
+    let got = s.expand(&mut c, e, 2).unwrap();
+    check_eq(&mut c, got, "1 - a^2/2 - b^2/2 - cc^2/2");
+    let e = c.parse("sin(a)*cos(b) + sqrt(1 + b)*b - 1/(1 + a)").unwrap();
+    let got = s.expand(&mut c, e, 2).unwrap();
+    check_eq(&mut c, got, "a + b + b^2/2 - 1 + a - a^2");
+}
+
+#[test]
+fn printers_round_trip_and_render() {
+    let mut c = Context::new();
+    for src in ["-x + 3/4*y^2/(a*b)", "sqrt(m_r)*sin(lambda)^2", "2*chi_r''*psi'/(c_w + c_f)^3"] {
+        let e = c.parse(src).unwrap();
+        let text = c.to_text(e);
+        assert_eq!(c.parse(&text).unwrap(), e, "{src} printed as {text}");
+    }
+    let e = c.parse("chi_r'*sin(lambda)/c_w").unwrap();
+    assert_eq!(c.to_latex(e), "\\frac{\\dot{\\chi_{r}} \\sin{\\left(\\lambda\\right)}}{c_{w}}");
+    assert!(c.to_mathml(e).starts_with("<math"));
+}
+
+#[test]
+fn parse_errors_name_the_position() {
+    let mut c = Context::new();
+    let err = c.parse("x + * y").unwrap_err();
+    assert_eq!(err.position, 4);
+    let err = c.parse("x^y").unwrap_err();
+    assert_eq!(err.position, 2);
+    let err = c.parse("1/0").unwrap_err();
+    assert_eq!(err.position, 2);
+    let err = c.parse("foo(x)").unwrap_err();
+    assert_eq!(err.position, 0);
+    let err = c.parse("(x + 1").unwrap_err();
+    assert_eq!(err.position, 6);
+    c.parse("m").unwrap();
+    assert!(c.parse("m'").is_err());
+}

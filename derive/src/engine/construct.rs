@@ -146,7 +146,18 @@ impl Context {
                 if e.is_zero() {
                     continue;
                 }
-                let suspect = matches!(self.view(base), View::Num(_) | View::Mul(_) | View::Pow(..));
+                if let View::Num(_) = self.view(base) {
+                    // A rational power of a number: absorb it when it is rational.
+                    if let Ok(p) = self.pow(base, e.clone()) {
+                        if let View::Num(v) = self.view(p) {
+                            coeff = coeff.mul(v);
+                            continue;
+                        }
+                    }
+                    kept.push((base, e));
+                    continue;
+                }
+                let suspect = matches!(self.view(base), View::Mul(_) | View::Pow(..));
                 if suspect {
                     if let Ok(p) = self.pow(base, e.clone()) {
                         let unchanged = match self.view(p) {
@@ -237,10 +248,62 @@ impl Context {
             }
             View::Pow(b, e) => {
                 let e = e.clone();
-                pairs.push((b, e));
+                self.push_factor(b, e, coeff, pairs);
             }
-            _ => pairs.push((f, Rational::ONE)),
+            _ => self.push_factor(f, Rational::ONE, coeff, pairs),
         }
+    }
+
+    /// Records `base^e`; a sum raised to an integer power enters as its
+    /// primitive part, its content going to the coefficient, so that
+    /// `(2*a + 2*b)/y` and `2*((a + b)/y)` are the same product.
+    fn push_factor(&mut self, base: ExprId, e: Rational, coeff: &mut Rational, pairs: &mut Vec<(ExprId, Rational)>) {
+        if let (View::Add(_), Some(k)) = (self.view(base), e.to_i64()) {
+            let (content, primitive) = self.primitive(base);
+            if !content.is_one() {
+                *coeff = coeff.mul(&content.powi(k).expect("content of a sum is nonzero"));
+            }
+            pairs.push((primitive, e));
+        } else {
+            pairs.push((base, e));
+        }
+    }
+
+    /// A sum as `content * primitive`: the primitive part has coprime integer
+    /// coefficients and a positive first term.
+    pub fn primitive(&mut self, sum: ExprId) -> (Rational, ExprId) {
+        if let Some(hit) = self.caches.primitive.get(&sum) {
+            return hit.clone();
+        }
+        let terms = self.terms(sum);
+        let mut g = num_bigint::BigInt::from(0);
+        let mut l = num_bigint::BigInt::from(1);
+        for &t in &terms {
+            let c = self.split_coeff(t).0;
+            g = num_integer::Integer::gcd(&g, &c.numer());
+            l = num_integer::Integer::lcm(&l, &c.denom());
+        }
+        let mut content = Rational::from_big(g, l).expect("lcm of denominators is nonzero");
+        if self.leading_negative(sum) {
+            content = content.neg();
+        }
+        let result = if content.is_one() {
+            (content, sum)
+        } else {
+            let inv = content.recip().expect("content is nonzero");
+            let scaled: Vec<ExprId> = terms
+                .iter()
+                .map(|&t| {
+                    let (c, rest) = self.split_coeff(t);
+                    let c = c.mul(&inv);
+                    let rest = rest.as_slice().to_vec();
+                    self.term_from(&c, &rest)
+                })
+                .collect();
+            (content, self.add_node(&scaled))
+        };
+        self.caches.primitive.insert(sum, result.clone());
+        result
     }
 
     /// `a * b`.
@@ -309,6 +372,18 @@ impl Context {
                     self.pow(b, e2)
                 } else {
                     Ok(self.pow_node(base, exp))
+                }
+            }
+            View::Add(_) if exp.is_integer() => {
+                let (content, primitive) = self.primitive(base);
+                if content.is_one() {
+                    Ok(self.pow_node(base, exp))
+                } else {
+                    let k = exp.to_i64().ok_or_else(|| EngineError::NoExpansion(format!("exponent {exp} is too large")))?;
+                    let c = content.powi(k).expect("content of a sum is nonzero");
+                    let c = self.num(c);
+                    let p = self.pow_node(primitive, exp);
+                    Ok(self.mul(&[c, p]))
                 }
             }
             View::Mul(ch) if exp.is_integer() => {

@@ -15,6 +15,7 @@ pub(crate) struct Caches {
     pub(crate) expand: FxHashMap<ExprId, ExprId>,
     pub(crate) trig: FxHashMap<ExprId, ExprId>,
     pub(crate) dt: FxHashMap<ExprId, ExprId>,
+    pub(crate) primitive: FxHashMap<ExprId, (Rational, ExprId)>,
 }
 
 /// A variable one can differentiate by: a parameter or the `k`-th derivative

@@ -5,10 +5,15 @@
 //! angle atoms `a`, with no power of `sin(a)` above 1: arguments that are
 //! integer combinations of atoms are opened with the addition and
 //! multiple-angle formulas (`sin(2a) = 2 sin(a) cos(a)`), then
-//! `sin(a)^2 = 1 - cos(a)^2` is applied. Two expressions equal under these
+//! `sin(a)^2 = 1 - cos(a)^2` is applied. Multiples beyond [`MAX_MULTIPLE`]
+//! are left as atoms. Two expressions equal under these
 //! identities (and polynomial algebra) have the same normal form.
 
 use super::arena::{Context, ExprId, Func, View};
+
+/// Multiple angles `sin(n*a)` are opened up to this `|n|`; larger multiples
+/// stay atoms (their polynomial would have thousands of terms).
+pub const MAX_MULTIPLE: u64 = 12;
 
 impl Context {
     /// Expansion plus trigonometric normal form; the engine's `simplify`.
@@ -58,7 +63,11 @@ impl Context {
                 let a = self.open_trig_args(a);
                 let a = self.expand(a);
                 match self.integer_combination(a) {
-                    Some(parts) if self.is_constant(a) && !(parts.len() == 1 && parts[0].1 == 1) => {
+                    Some(parts)
+                        if self.is_constant(a)
+                            && !(parts.len() == 1 && parts[0].1 == 1)
+                            && parts.iter().all(|p| p.1.unsigned_abs() <= MAX_MULTIPLE) =>
+                    {
                         let (s, c) = self.sin_cos_of_sum(&parts);
                         if f == Func::Sin {
                             s

@@ -3,4 +3,5 @@
 //! on it, the Lagrangian derivation of the linearized equations of motion of
 //! the basic (Carvallo–Whipple) bicycle as in R. S. Hand's 1988 thesis.
 
+pub mod bicycle;
 pub mod engine;

@@ -172,7 +172,7 @@ impl Series {
         Ok(lowest)
     }
 
-    /// The product of two series, truncated at order `n`.
+    /// The product of two series (expanded first if they are not), truncated at order `n`.
     pub fn mul(&mut self, ctx: &mut Context, a: ExprId, b: ExprId, n: u32) -> Result<ExprId, EngineError> {
         let ta = self.ordered_terms(ctx, a)?;
         let tb = self.ordered_terms(ctx, b)?;
@@ -188,6 +188,7 @@ impl Series {
     }
 
     fn ordered_terms(&mut self, ctx: &mut Context, e: ExprId) -> Result<Vec<(ExprId, u32)>, EngineError> {
+        let e = ctx.expand(e);
         let terms = ctx.terms(e);
         let mut out = Vec::with_capacity(terms.len());
         for t in terms {

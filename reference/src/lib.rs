@@ -9,10 +9,12 @@
 //! record the disagreement and show which form is right.
 //!
 //! Named quantities (3.11) and the abbreviations `m_t, l_t, h_t, nu, d` are
-//! symbols here; [`Reference::raw`] substitutes their definitions. The wheel
+//! symbols here; [`Reference::raw`] substitutes their definitions (the
+//! vocabulary of `whipple_derivation::bicycle::named`). The wheel
 //! momenta `H_r, H_f` mean `C phi'` in the unconstrained equations (3.10) and
 //! `C V / a` once the rolling constraints are applied (3.14 onward).
 
+use whipple_derivation::bicycle::named;
 use whipple_derivation::engine::{Context, ExprId, ParseError};
 
 /// One printed formula.
@@ -28,14 +30,7 @@ pub struct Formula {
     pub note: &'static str,
 }
 
-/// Whether wheel momenta are the unconstrained `C phi'` or the constrained `C V / a`.
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-pub enum Momenta {
-    /// `H_r = C_r phi_r'`, `H_f = C_f phi_f'` (Lagrange's equations, 3.10).
-    Unconstrained,
-    /// `H_r = C_r V / a_r`, `H_f = C_f V / a_f` (after the rolling constraints).
-    Constrained,
-}
+pub use whipple_derivation::bicycle::named::Momenta;
 
 macro_rules! f {
     ($n:expr, $q:expr, $t:expr) => {
@@ -45,23 +40,6 @@ macro_rules! f {
         Formula { number: $n, quantity: $q, text: $t, note: $note }
     };
 }
-
-/// The named quantities of (3.11) and the abbreviations of Chapter III, in
-/// dependency order (later ones may use earlier ones).
-pub const NAMED: &[Formula] = &[
-    f!("3.5", "d", "h_f*sin(lambda) + l_f*cos(lambda) - c_f"),
-    f!("A.20a", "m_t", "m_r + m_f"),
-    f!("A.20a", "l_t", "(m_r*l_r + m_f*(c_w + l_f))/m_t"),
-    f!("A.20a", "h_t", "(m_r*h_r + m_f*h_f)/m_t"),
-    f!("3.8", "nu", "m_f*d + c_f*m_t*l_t/c_w"),
-    f!("3.11c", "H_t", "H_f + H_r"),
-    f!("3.11d", "T_yy", "m_r*h_r^2 + R_yy + m_f*h_f^2 + F_yy"),
-    f!("3.11e", "T_zz", "m_r*l_r^2 + R_zz + m_f*(c_w + l_f)^2 + F_zz"),
-    f!("3.11f", "T_yz", "-m_r*h_r*l_r + R_yz - m_f*h_f*(c_w + l_f) + F_yz"),
-    f!("3.11g", "F_ll", "m_f*d^2 + F_yy*sin(lambda)^2 - F_yz*sin(2*lambda) + F_zz*cos(lambda)^2", "F'_lambda-lambda"),
-    f!("3.11h", "F_ly", "-m_f*h_f*d - F_yy*sin(lambda) + F_yz*cos(lambda)", "F'_lambda-y"),
-    f!("3.11i", "F_lz", "m_f*(c_w + l_f)*d - F_yz*sin(lambda) + F_zz*cos(lambda)", "F''_lambda-z"),
-];
 
 /// The printed results, by equation number.
 pub const FORMULAS: &[Formula] = &[
@@ -181,6 +159,9 @@ pub enum ReferenceError {
     /// No formula has that number and quantity.
     #[error("no reference formula {0}")]
     Unknown(String),
+    /// Expanding the named quantities failed.
+    #[error("named quantities: {0}")]
+    Names(String),
     /// A formula's text does not parse (a defect of this crate).
     #[error("formula {number}: {source}")]
     Parse {
@@ -215,29 +196,6 @@ impl Reference {
     /// definitions, wheel momenta as `momenta` says.
     pub fn raw(ctx: &mut Context, f: &Formula, momenta: Momenta) -> Result<ExprId, ReferenceError> {
         let e = Reference::named(ctx, f)?;
-        Reference::expand_names(ctx, e, momenta)
-    }
-
-    /// Replaces every named quantity in `e` by its definition.
-    pub fn expand_names(ctx: &mut Context, e: ExprId, momenta: Momenta) -> Result<ExprId, ReferenceError> {
-        let (hr, hf) = match momenta {
-            Momenta::Unconstrained => ("C_r*phi_r'", "C_f*phi_f'"),
-            Momenta::Constrained => ("C_r*V/a_r", "C_f*V/a_f"),
-        };
-        let mut out = e;
-        // Innermost last: substitute from the end of the dependency order.
-        let wheel = [
-            Formula { number: "3.11a", quantity: "H_r", text: hr, note: "" },
-            Formula { number: "3.11b", quantity: "H_f", text: hf, note: "" },
-        ];
-        for def in NAMED.iter().rev().chain(wheel.iter()) {
-            let name = ctx.parse(def.quantity).map_err(|source| ReferenceError::Parse {
-                number: def.number.to_owned(),
-                source,
-            })?;
-            let value = Reference::named(ctx, def)?;
-            out = ctx.subs1(out, name, value).map_err(|e| ReferenceError::Unknown(e.to_string()))?;
-        }
-        Ok(out)
+        named::expand_names(ctx, e, momenta).map_err(|e| ReferenceError::Names(e.to_string()))
     }
 }

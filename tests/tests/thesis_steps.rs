@@ -311,3 +311,33 @@ fn primitive_bicycle_is_never_asymptotically_stable() {
     let e = f.ctx.simplify(e);
     assert!(f.ctx.is_zero(e), "E = {}", f.ctx.to_text(e));
 }
+
+#[test]
+fn named_quantities_reproduce_hands_forms() {
+    let mut f = Fixture::new(None);
+    let named = whipple_derivation::bicycle::named::named_forms(&mut f.ctx, &mut f.s, &f.d.clone()).unwrap();
+    let r = named.reduced;
+    // Each named entry equals the printed one *as an expression in named
+    // quantities*, with no definition expanded.
+    let entries = [
+        (r.mass[0][0], "3.14", "M_chi_chi"),
+        (r.mass[0][1], "3.14", "M_chi_psi"),
+        (r.damping[0][1], "3.14", "C_chi_psi"),
+        (r.stiffness[0][1], "3.14", "K_chi_psi"),
+        (r.mass[1][1], "3.15 matrix", "M_psi_psi"),
+        (r.damping[1][1], "3.15", "C_psi_psi"),
+        (r.stiffness[1][1], "3.15", "K_psi_psi"),
+        (r.damping[1][0], "3.15", "C_psi_chi"),
+        (r.stiffness[1][0], "3.15", "K_psi_chi"),
+    ];
+    for (e, number, q) in entries {
+        let formula = whipple_reference::Reference::find(number, Some(q)).unwrap();
+        let printed = whipple_reference::Reference::named(&mut f.ctx, formula).unwrap();
+        assert!(f.same(e, printed), "{q}: named {} vs printed {}", f.ctx.to_text(e), formula.text);
+    }
+    for (eq, number) in named.lagrange.iter().zip(["3.10a", "3.10b", "3.10c", "3.10d", "3.10e", "3.10f", "3.10g"]) {
+        let formula = whipple_reference::Reference::find(number, None).unwrap();
+        let printed = whipple_reference::Reference::named(&mut f.ctx, formula).unwrap();
+        assert!(f.same(*eq, printed), "({number}): named {}", f.ctx.to_text(*eq));
+    }
+}

@@ -79,7 +79,7 @@ pub struct ReducedEquations {
 
 /// Positive parameters: masses, inertias, radii, wheelbase, gravity.
 fn positive_parameter(name: &str) -> bool {
-    matches!(name, "m_r" | "m_f" | "C_r" | "C_f" | "a_r" | "a_f" | "c_w" | "g" | "A_r" | "A_f")
+    matches!(name, "m_r" | "m_f" | "m_t" | "C_r" | "C_f" | "a_r" | "a_f" | "c_w" | "g" | "A_r" | "A_f")
 }
 
 fn manifestly_positive(ctx: &Context, e: ExprId) -> bool {

@@ -21,6 +21,7 @@ pub mod kinematics;
 pub mod lagrange;
 mod linear;
 pub mod model;
+pub mod named;
 pub mod vector;
 
 use crate::engine::{Context, EngineError, Orders, Series};

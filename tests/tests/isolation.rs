@@ -1,0 +1,32 @@
+//! The derivation must never read the formulas it is checked against: the
+//! derivation crate does not depend on the reference crate, and no source
+//! file of it names the reference.
+
+use std::path::Path;
+
+fn sources(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let p = entry.unwrap().path();
+        if p.is_dir() {
+            sources(&p, out);
+        } else if p.extension().is_some_and(|e| e == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+#[test]
+fn derivation_does_not_import_the_reference() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../derive");
+    let manifest = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
+    assert!(!manifest.contains("whipple-reference"), "derive/Cargo.toml depends on the reference");
+    let mut files = Vec::new();
+    sources(&root.join("src"), &mut files);
+    assert!(files.len() > 10, "found the derivation sources");
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap();
+        for needle in ["whipple_reference", "whipple-reference", "reference::"] {
+            assert!(!text.contains(needle), "{} mentions {needle}", f.display());
+        }
+    }
+}

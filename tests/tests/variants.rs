@@ -1,0 +1,84 @@
+//! Variants change the model definition and are derived from scratch: the
+//! coefficients that must change do, by exactly the expected amount, and
+//! nothing else changes.
+
+use whipple_derivation::bicycle::{derive, model::ModelDefinition, model::Variant};
+use whipple_derivation::engine::Context;
+
+/// Expected change of each entry, row-major over (M, C, K) x (lean, steer) x (chi, psi).
+fn check(variant: Variant, expected: [[&str; 4]; 3]) {
+    let mut ctx = Context::new();
+    let basic = ModelDefinition::basic(&mut ctx);
+    let base = derive(&mut ctx, basic).unwrap();
+    let model = ModelDefinition::with_variant(&mut ctx, variant);
+    let var = derive(&mut ctx, model).unwrap();
+    let b = [base.reduced.mass, base.reduced.damping, base.reduced.stiffness];
+    let v = [var.reduced.mass, var.reduced.damping, var.reduced.stiffness];
+    for (m, name) in ["M", "C", "K"].iter().enumerate() {
+        for i in 0..2 {
+            for j in 0..2 {
+                let want = ctx.parse(expected[m][2 * i + j]).unwrap();
+                let delta = ctx.sub(v[m][i][j], b[m][i][j]);
+                let same = ctx.equal_simplified(delta, want);
+                let got = ctx.simplify(delta);
+                assert!(
+                    same,
+                    "{}: {name}[{i}][{j}] changed by {} (expected {})",
+                    variant.name(),
+                    ctx.to_text(got),
+                    expected[m][2 * i + j]
+                );
+            }
+        }
+    }
+    assert_eq!(var.reduced.forcing, base.reduced.forcing);
+}
+
+#[test]
+fn steer_spring_damper_adds_to_the_steer_diagonal_only() {
+    check(Variant::SteerSpringDamper, [["0", "0", "0", "0"], ["0", "0", "0", "c_psi"], ["0", "0", "0", "k_psi"]]);
+}
+
+#[test]
+fn front_gyrostat_acts_like_front_wheel_spin_of_constant_momentum() {
+    check(
+        Variant::FrontGyrostat,
+        [
+            ["0", "0", "0", "0"],
+            ["0", "-H_gf*(cos(lambda) + c_f/c_w)", "H_gf*(cos(lambda) + c_f/c_w)", "0"],
+            ["0", "-H_gf*V*cos(lambda)/c_w", "0", "H_gf*V*sin(lambda)*cos(lambda)/c_w"],
+        ],
+    );
+}
+
+#[test]
+fn rear_gyrostat_acts_like_rear_wheel_spin_of_constant_momentum() {
+    check(
+        Variant::RearGyrostat,
+        [
+            ["0", "0", "0", "0"],
+            ["0", "-H_gr*c_f/c_w", "H_gr*c_f/c_w", "0"],
+            ["0", "-H_gr*V*cos(lambda)/c_w", "0", "0"],
+        ],
+    );
+}
+
+#[test]
+fn constant_gyrostat_momentum_gives_e_a_term_linear_in_speed() {
+    // Gyroscopic terms are antisymmetric and cancel in B = M*C, but a
+    // momentum not proportional to V puts a V^1 term into E = det K.
+    let mut ctx = Context::new();
+    let m = ModelDefinition::with_variant(&mut ctx, Variant::FrontGyrostat);
+    let d = derive(&mut ctx, m).unwrap();
+    let powers = |k: usize| d.characteristic.by_speed[k].keys().copied().collect::<Vec<u32>>();
+    assert_eq!(powers(1), vec![1]);
+    assert_eq!(powers(4), vec![0, 1, 2]);
+    let e1 = d.characteristic.by_speed[4][&1];
+    let want = ctx
+        .parse(
+            "g*cos(lambda)/c_w*H_gf*(m_f*(h_f*sin(lambda) + l_f*cos(lambda) - c_f) + c_f/c_w*(m_r*l_r + m_f*(c_w + l_f)) \
+             - (m_r*h_r + m_f*h_f)*sin(lambda))",
+        )
+        .unwrap();
+    assert!(ctx.equal_simplified(e1, want));
+}

@@ -1,7 +1,9 @@
 #![warn(missing_docs)]
-//! whipple's derivation crate: a small symbolic engine ([`engine`]) and, built
-//! on it, the Lagrangian derivation of the linearized equations of motion of
-//! the basic (Carvallo–Whipple) bicycle as in R. S. Hand's 1988 thesis.
+#![doc = include_str!("../README.md")]
+//!
+//! The crate has two parts: the symbolic engine ([`engine`]), which knows
+//! nothing about bicycles, and the derivation ([`bicycle`]), one module per
+//! step of the thesis's Chapter III and Appendix A.
 
 pub mod bicycle;
 pub mod engine;

@@ -134,13 +134,20 @@ fn three_small_rotations_to_second_order() {
 #[test]
 fn printers_round_trip_and_render() {
     let mut c = Context::new();
-    for src in ["-x + 3/4*y^2/(a*b)", "sqrt(m_r)*sin(lambda)^2", "2*chi_r''*psi'/(c_w + c_f)^3"] {
+    for src in [
+        "-x + 3/4*y^2/(a*b)",
+        "sqrt(m_r)*sin(lambda)^2",
+        "2*chi_r''*psi'/(c_w + c_f)^3",
+    ] {
         let e = c.parse(src).unwrap();
         let text = c.to_text(e);
         assert_eq!(c.parse(&text).unwrap(), e, "{src} printed as {text}");
     }
     let e = c.parse("chi_r'*sin(lambda)/c_w").unwrap();
-    assert_eq!(c.to_latex(e), "\\frac{\\dot{\\chi_{r}} \\sin{\\left(\\lambda\\right)}}{c_{w}}");
+    assert_eq!(
+        c.to_latex(e),
+        "\\frac{\\dot{\\chi_{r}} \\sin{\\left(\\lambda\\right)}}{c_{w}}"
+    );
     assert!(c.to_mathml(e).starts_with("<math"));
 }
 

@@ -30,7 +30,10 @@ enum Tree {
 }
 
 fn tree() -> impl Strategy<Value = Tree> {
-    let leaf = prop_oneof![(0..NAMES.len()).prop_map(Tree::Var), (-3i64..=3).prop_map(Tree::Int)];
+    let leaf = prop_oneof![
+        (0..NAMES.len()).prop_map(Tree::Var),
+        (-3i64..=3).prop_map(Tree::Int)
+    ];
     leaf.prop_recursive(4, 24, 2, |inner| {
         prop_oneof![
             (inner.clone(), inner.clone()).prop_map(|(a, b)| Tree::Add(a.into(), b.into())),
@@ -149,7 +152,10 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 }
 
 fn cases() -> u32 {
-    std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000)
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000)
 }
 
 fn point() -> impl Strategy<Value = Vec<f64>> {

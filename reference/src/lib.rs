@@ -34,10 +34,20 @@ pub use whipple_derivation::bicycle::named::Momenta;
 
 macro_rules! f {
     ($n:expr, $q:expr, $t:expr) => {
-        Formula { number: $n, quantity: $q, text: $t, note: "" }
+        Formula {
+            number: $n,
+            quantity: $q,
+            text: $t,
+            note: "",
+        }
     };
     ($n:expr, $q:expr, $t:expr, $note:expr) => {
-        Formula { number: $n, quantity: $q, text: $t, note: $note }
+        Formula {
+            number: $n,
+            quantity: $q,
+            text: $t,
+            note: $note,
+        }
     };
 }
 

@@ -54,7 +54,13 @@ impl Fixture {
     }
 
     /// Asserts that `derived` equals the reference formula, printing both otherwise.
-    pub fn assert_matches(&mut self, derived: ExprId, number: &str, quantity: Option<&str>, momenta: Momenta) {
+    pub fn assert_matches(
+        &mut self,
+        derived: ExprId,
+        number: &str,
+        quantity: Option<&str>,
+        momenta: Momenta,
+    ) {
         let r = self.reference(number, quantity, momenta);
         if !self.same(derived, r) {
             let diff = self.difference(derived, r);

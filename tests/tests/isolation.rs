@@ -19,7 +19,10 @@ fn sources(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
 fn derivation_does_not_import_the_reference() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../derive");
     let manifest = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
-    assert!(!manifest.contains("whipple-reference"), "derive/Cargo.toml depends on the reference");
+    assert!(
+        !manifest.contains("whipple-reference"),
+        "derive/Cargo.toml depends on the reference"
+    );
     let mut files = Vec::new();
     sources(&root.join("src"), &mut files);
     assert!(files.len() > 10, "found the derivation sources");

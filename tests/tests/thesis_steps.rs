@@ -10,7 +10,11 @@ use whipple_tests::Fixture;
 fn step2_pitch_is_set_by_the_trail() {
     let mut f = Fixture::new(None);
     let want = f.e("c_f/c_w*(chi_r*psi - psi^2*sin(lambda)/2)");
-    assert!(f.same(f.d.pitch.solution, want), "{}", f.ctx.to_text(f.d.pitch.solution));
+    assert!(
+        f.same(f.d.pitch.solution, want),
+        "{}",
+        f.ctx.to_text(f.d.pitch.solution)
+    );
     // The pitch is what (A.15b) calls the second-order shift of the rear mass
     // centre, and it does not depend on the wheel radii.
     let ar = f.e("a_r");
@@ -26,7 +30,11 @@ fn step3_relations_between_front_and_rear_coordinates() {
     let yr = f.e("Y_r");
     let thr = f.e("theta_r");
     let chr = f.e("chi_r");
-    for (number, value, rear) in [("3.1a", aux.x_f, xr), ("3.1c", aux.chi_f, chr), ("3.1d", aux.theta_f, thr)] {
+    for (number, value, rear) in [
+        ("3.1a", aux.x_f, xr),
+        ("3.1c", aux.chi_f, chr),
+        ("3.1d", aux.theta_f, thr),
+    ] {
         let rel = f.ctx.sub(value, rear);
         let first = f.truncate(rel, 1);
         f.assert_matches(first, number, None, Unconstrained);
@@ -54,7 +62,9 @@ fn step3_relations_between_front_and_rear_coordinates() {
     let classifier = whipple_derivation::bicycle::energies::Classifier::new(&model);
     let (kept, dropped) = classifier.split(&mut f.ctx, &mut f.s, term).unwrap();
     assert!(f.ctx.is_zero(kept), "kept {}", f.ctx.to_text(kept));
-    assert!(dropped.iter().all(|d| matches!(d.reason, DropReason::TotalDerivative { .. })));
+    assert!(dropped
+        .iter()
+        .all(|d| matches!(d.reason, DropReason::TotalDerivative { .. })));
 }
 
 #[test]
@@ -85,7 +95,11 @@ fn step4_contributing_kinetic_energy() {
     let ar = f.e("a_r");
     let af = f.e("a_f");
     for c in &f.d.kinetic.components.clone() {
-        assert!(!f.ctx.contains(c.contributing, ar) && !f.ctx.contains(c.contributing, af), "{}", c.name);
+        assert!(
+            !f.ctx.contains(c.contributing, ar) && !f.ctx.contains(c.contributing, af),
+            "{}",
+            c.name
+        );
         let dropped: Vec<_> = c.dropped.iter().map(|d| d.term).collect();
         let back = {
             let all = f.ctx.add(&dropped);
@@ -130,7 +144,12 @@ fn step7_linearized_rolling_constraints() {
     let c = f.d.constraints.clone();
     let lookup = |f: &mut Fixture, atom: &str| {
         let a = f.e(atom);
-        c.rates.iter().chain(&c.accelerations).find(|x| x.0 == a).expect("a dependent rate").1
+        c.rates
+            .iter()
+            .chain(&c.accelerations)
+            .find(|x| x.0 == a)
+            .expect("a dependent rate")
+            .1
     };
     for (atom, number) in [
         ("phi_r'", "A.8a"),
@@ -145,7 +164,12 @@ fn step7_linearized_rolling_constraints() {
     }
     // To first order Y_r'' times a small quantity is dropped; the printed
     // (3.2a,b,e) agree after that truncation.
-    for (atom, number) in [("phi_r''", "3.2a"), ("phi_f''", "3.2b"), ("X_r''", "3.2e"), ("X_r''", "A.8h")] {
+    for (atom, number) in [
+        ("phi_r''", "3.2a"),
+        ("phi_f''", "3.2b"),
+        ("X_r''", "3.2e"),
+        ("X_r''", "A.8h"),
+    ] {
         let d = lookup(&mut f, atom);
         let printed = f.reference(number, None, Unconstrained);
         let printed = f.truncate(printed, 1);
@@ -218,7 +242,11 @@ fn step8_wheel_radii_enter_only_through_the_wheel_momenta() {
             for e in row {
                 let x = f.ctx.subs(e, &map).unwrap();
                 let x = f.ctx.simplify(x);
-                assert!(!f.ctx.contains(x, ar) && !f.ctx.contains(x, af), "{}", f.ctx.to_text(x));
+                assert!(
+                    !f.ctx.contains(x, ar) && !f.ctx.contains(x, af),
+                    "{}",
+                    f.ctx.to_text(x)
+                );
             }
         }
     }
@@ -249,7 +277,10 @@ fn step9_characteristic_polynomial_and_routh_hurwitz() {
         let s = f.e(n);
         map.insert(s, e);
     }
-    for (i, number) in ["3.18a", "3.18b", "3.18c", "3.18d", "3.18e"].into_iter().enumerate() {
+    for (i, number) in ["3.18a", "3.18b", "3.18c", "3.18d", "3.18e"]
+        .into_iter()
+        .enumerate()
+    {
         let printed = f.reference(number, None, Constrained);
         let printed = f.ctx.subs(printed, &map).unwrap();
         assert!(f.same(ch.coefficients[i], printed), "({number})");
@@ -296,7 +327,10 @@ fn primitive_bicycle_is_never_asymptotically_stable() {
     let lf = f.e("l_f");
     let zero = f.ctx.zero();
     map.insert(lf, zero);
-    for (i, number) in ["5.5 A", "5.5 B", "5.5 C", "5.5 D", "5.5 E"].into_iter().enumerate() {
+    for (i, number) in ["5.5 A", "5.5 B", "5.5 C", "5.5 D", "5.5 E"]
+        .into_iter()
+        .enumerate()
+    {
         let x = f.ctx.subs(ch.coefficients[i], &map).unwrap();
         let printed = f.reference(number, None, Constrained);
         let printed = f.ctx.subs(printed, &map).unwrap();
@@ -333,9 +367,18 @@ fn named_quantities_reproduce_hands_forms() {
     for (e, number, q) in entries {
         let formula = whipple_reference::Reference::find(number, Some(q)).unwrap();
         let printed = whipple_reference::Reference::named(&mut f.ctx, formula).unwrap();
-        assert!(f.same(e, printed), "{q}: named {} vs printed {}", f.ctx.to_text(e), formula.text);
+        assert!(
+            f.same(e, printed),
+            "{q}: named {} vs printed {}",
+            f.ctx.to_text(e),
+            formula.text
+        );
     }
-    for (eq, number) in named.lagrange.iter().zip(["3.10a", "3.10b", "3.10c", "3.10d", "3.10e", "3.10f", "3.10g"]) {
+    for (eq, number) in named
+        .lagrange
+        .iter()
+        .zip(["3.10a", "3.10b", "3.10c", "3.10d", "3.10e", "3.10f", "3.10g"])
+    {
         let formula = whipple_reference::Reference::find(number, None).unwrap();
         let printed = whipple_reference::Reference::named(&mut f.ctx, formula).unwrap();
         assert!(f.same(*eq, printed), "({number}): named {}", f.ctx.to_text(*eq));

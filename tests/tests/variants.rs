@@ -36,7 +36,14 @@ fn check(variant: Variant, expected: [[&str; 4]; 3]) {
 
 #[test]
 fn steer_spring_damper_adds_to_the_steer_diagonal_only() {
-    check(Variant::SteerSpringDamper, [["0", "0", "0", "0"], ["0", "0", "0", "c_psi"], ["0", "0", "0", "k_psi"]]);
+    check(
+        Variant::SteerSpringDamper,
+        [
+            ["0", "0", "0", "0"],
+            ["0", "0", "0", "c_psi"],
+            ["0", "0", "0", "k_psi"],
+        ],
+    );
 }
 
 #[test]
@@ -45,8 +52,18 @@ fn front_gyrostat_acts_like_front_wheel_spin_of_constant_momentum() {
         Variant::FrontGyrostat,
         [
             ["0", "0", "0", "0"],
-            ["0", "-H_gf*(cos(lambda) + c_f/c_w)", "H_gf*(cos(lambda) + c_f/c_w)", "0"],
-            ["0", "-H_gf*V*cos(lambda)/c_w", "0", "H_gf*V*sin(lambda)*cos(lambda)/c_w"],
+            [
+                "0",
+                "-H_gf*(cos(lambda) + c_f/c_w)",
+                "H_gf*(cos(lambda) + c_f/c_w)",
+                "0",
+            ],
+            [
+                "0",
+                "-H_gf*V*cos(lambda)/c_w",
+                "0",
+                "H_gf*V*sin(lambda)*cos(lambda)/c_w",
+            ],
         ],
     );
 }

@@ -1,7 +1,8 @@
-//! Step 9: the characteristic polynomial `det(M s^2 + C s + K) = A s^4 + B s^3
-//! + C s^2 + D s + E` (compare (3.16)-(3.18)), its coefficients as
-//! polynomials in the speed `V` (the velocity coefficients `a0, b1, c0, c2,
-//! d1, d3, e0, e2` of (4.1)-(4.5)), and the Routh-Hurwitz quantities.
+//! Step 9: the characteristic polynomial
+//! `det(M s^2 + C s + K) = A s^4 + B s^3 + C s^2 + D s + E` (compare
+//! (3.16)-(3.18)), its coefficients as polynomials in the speed `V` (the
+//! velocity coefficients `a0, b1, c0, c2, d1, d3, e0, e2` of (4.1)-(4.5)), and
+//! the Routh-Hurwitz quantities.
 //!
 //! The Hurwitz determinants are computed from the Hurwitz matrix of a
 //! general quartic, not typed in: `Delta_2 = BC - AD` is (4.6) and
@@ -78,7 +79,13 @@ pub fn determinant(ctx: &mut Context, m: &[Vec<ExprId>]) -> ExprId {
         }
         let minor: Vec<Vec<ExprId>> = m[1..]
             .iter()
-            .map(|row| row.iter().enumerate().filter(|&(k, _)| k != j).map(|(_, &x)| x).collect())
+            .map(|row| {
+                row.iter()
+                    .enumerate()
+                    .filter(|&(k, _)| k != j)
+                    .map(|(_, &x)| x)
+                    .collect()
+            })
             .collect();
         let d = determinant(ctx, &minor);
         let t = ctx.mul2(m[0][j], d);
@@ -91,7 +98,12 @@ pub fn determinant(ctx: &mut Context, m: &[Vec<ExprId>]) -> ExprId {
 pub fn hurwitz(ctx: &mut Context, coeffs: [ExprId; 5]) -> [ExprId; 2] {
     let [a, b, c, d, e] = coeffs;
     let z = ctx.zero();
-    let h = [vec![b, d, z, z], vec![a, c, e, z], vec![z, b, d, z], vec![z, a, c, e]];
+    let h = [
+        vec![b, d, z, z],
+        vec![a, c, e, z],
+        vec![z, b, d, z],
+        vec![z, a, c, e],
+    ];
     let minor = |ctx: &mut Context, k: usize| {
         let m: Vec<Vec<ExprId>> = h[..k].iter().map(|r| r[..k].to_vec()).collect();
         let det = determinant(ctx, &m);
@@ -115,14 +127,17 @@ fn by_power(ctx: &mut Context, e: ExprId, v: ExprId) -> SpeedPolynomial {
 pub fn characteristic(ctx: &mut Context, r: &ReducedEquations) -> Result<Characteristic, DeriveError> {
     let s = ctx.symbol("s");
     let s2 = ctx.powi(s, 2);
-    let mut p = vec![vec![ctx.zero(); 2]; 2];
-    for i in 0..2 {
-        for j in 0..2 {
-            let m = ctx.mul2(r.mass[i][j], s2);
-            let c = ctx.mul2(r.damping[i][j], s);
-            p[i][j] = ctx.add(&[m, c, r.stiffness[i][j]]);
-        }
-    }
+    let p: Vec<Vec<ExprId>> = (0..2)
+        .map(|i| {
+            (0..2)
+                .map(|j| {
+                    let m = ctx.mul2(r.mass[i][j], s2);
+                    let c = ctx.mul2(r.damping[i][j], s);
+                    ctx.add(&[m, c, r.stiffness[i][j]])
+                })
+                .collect()
+        })
+        .collect();
     let det = determinant(ctx, &p);
     let by_s = ctx.collect(det, &[s]);
     let mut coefficients = [ctx.zero(); 5];

@@ -79,7 +79,10 @@ pub struct ReducedEquations {
 
 /// Positive parameters: masses, inertias, radii, wheelbase, gravity.
 fn positive_parameter(name: &str) -> bool {
-    matches!(name, "m_r" | "m_f" | "m_t" | "C_r" | "C_f" | "a_r" | "a_f" | "c_w" | "g" | "A_r" | "A_f")
+    matches!(
+        name,
+        "m_r" | "m_f" | "m_t" | "C_r" | "C_f" | "a_r" | "a_f" | "c_w" | "g" | "A_r" | "A_f"
+    )
 }
 
 fn manifestly_positive(ctx: &Context, e: ExprId) -> bool {
@@ -133,7 +136,9 @@ pub fn reduce(
 
     let combine = |ctx: &mut Context, s: &mut Series, k: CoordId| -> Result<CombinedEquation, DeriveError> {
         // sum_d w_d B_d[f] = -B_k[f] for every force f.
-        let a: Vec<Vec<ExprId>> = (0..forces.len()).map(|fi| dependent.iter().map(|d| b[d][fi]).collect()).collect();
+        let a: Vec<Vec<ExprId>> = (0..forces.len())
+            .map(|fi| dependent.iter().map(|d| b[d][fi]).collect())
+            .collect();
         let rhs: Vec<ExprId> = (0..forces.len()).map(|fi| ctx.neg(b[&k][fi])).collect();
         let w = solve(ctx, s, a, rhs, 0, "force elimination")?;
         let mut weights = vec![(k, ctx.one())];

@@ -101,7 +101,12 @@ impl Classifier {
 
     /// `(i, j, coefficient)` if `t` is `coefficient * q_i * q_j'` with an
     /// order-0 coefficient.
-    fn bilinear(&self, ctx: &mut Context, s: &mut Series, t: ExprId) -> Result<Option<(usize, usize, ExprId)>, DeriveError> {
+    fn bilinear(
+        &self,
+        ctx: &mut Context,
+        s: &mut Series,
+        t: ExprId,
+    ) -> Result<Option<(usize, usize, ExprId)>, DeriveError> {
         let (c, factors) = ctx.split_coeff(t);
         let c = c.clone();
         let factors = factors.as_slice().to_vec();
@@ -131,13 +136,21 @@ impl Classifier {
     }
 
     /// Contributing part and dropped terms of a second-order energy.
-    pub fn split(&self, ctx: &mut Context, s: &mut Series, energy: ExprId) -> Result<(ExprId, Vec<DroppedTerm>), DeriveError> {
+    pub fn split(
+        &self,
+        ctx: &mut Context,
+        s: &mut Series,
+        energy: ExprId,
+    ) -> Result<(ExprId, Vec<DroppedTerm>), DeriveError> {
         let e = ctx.simplify(energy);
         let mut kept = Vec::new();
         let mut dropped = Vec::new();
         let mut pairs: BTreeMap<(usize, usize), Vec<ExprId>> = BTreeMap::new();
         for t in ctx.terms(e) {
-            let has_coordinate = ctx.atoms(t).iter().any(|&a| matches!(ctx.view(a), View::Coord(..)));
+            let has_coordinate = ctx
+                .atoms(t)
+                .iter()
+                .any(|&a| matches!(ctx.view(a), View::Coord(..)));
             if !has_coordinate {
                 dropped.push(DroppedTerm {
                     term: t,
@@ -201,7 +214,13 @@ fn half(ctx: &mut Context) -> ExprId {
     ctx.num(Rational::new(1, 2).expect("nonzero"))
 }
 
-fn quadratic(ctx: &mut Context, s: &mut Series, a: Vec3, m: &[[ExprId; 3]; 3], b: Vec3) -> Result<ExprId, DeriveError> {
+fn quadratic(
+    ctx: &mut Context,
+    s: &mut Series,
+    a: Vec3,
+    m: &[[ExprId; 3]; 3],
+    b: Vec3,
+) -> Result<ExprId, DeriveError> {
     let mb = series_mat_vec(ctx, s, m, b, 2)?;
     Ok(series_dot(ctx, s, a, mb, 2)?)
 }
@@ -214,7 +233,12 @@ fn part_of(model: &ModelDefinition, frame: Frame) -> (&Part, &Wheel) {
 }
 
 /// Step 4.
-pub fn kinetic(ctx: &mut Context, s: &mut Series, model: &ModelDefinition, k: &ExpandedKinematics) -> Result<KineticEnergy, DeriveError> {
+pub fn kinetic(
+    ctx: &mut Context,
+    s: &mut Series,
+    model: &ModelDefinition,
+    k: &ExpandedKinematics,
+) -> Result<KineticEnergy, DeriveError> {
     let classifier = Classifier::new(model);
     let mut components = Vec::new();
     for frame in [Frame::Rear, Frame::Front] {
@@ -270,17 +294,30 @@ pub fn kinetic(ctx: &mut Context, s: &mut Series, model: &ModelDefinition, k: &E
         }
     }
     let sum = |ctx: &mut Context, frame: Frame| {
-        let v: Vec<ExprId> = components.iter().filter(|c| c.frame == frame).map(|c| c.contributing).collect();
+        let v: Vec<ExprId> = components
+            .iter()
+            .filter(|c| c.frame == frame)
+            .map(|c| c.contributing)
+            .collect();
         let e = ctx.add(&v);
         ctx.simplify(e)
     };
     let rear = sum(ctx, Frame::Rear);
     let front = sum(ctx, Frame::Front);
-    Ok(KineticEnergy { components, rear, front })
+    Ok(KineticEnergy {
+        components,
+        rear,
+        front,
+    })
 }
 
 /// Step 5.
-pub fn potential(ctx: &mut Context, s: &mut Series, model: &ModelDefinition, k: &ExpandedKinematics) -> Result<PotentialEnergy, DeriveError> {
+pub fn potential(
+    ctx: &mut Context,
+    s: &mut Series,
+    model: &ModelDefinition,
+    k: &ExpandedKinematics,
+) -> Result<PotentialEnergy, DeriveError> {
     let r = ctx.mul(&[model.rear.mass, model.gravity, k.rear_mass_centre[2]]);
     let f = ctx.mul(&[model.front.mass, model.gravity, k.front_mass_centre[2]]);
     let pe = ctx.add2(r, f);

@@ -177,7 +177,12 @@ pub fn exact(ctx: &mut Context, model: &ModelDefinition) -> Result<ExactKinemati
 }
 
 /// Step 2: solve `front_contact.z = 0` for the pitch to second order.
-pub fn pitch(ctx: &mut Context, series: &mut Series, model: &ModelDefinition, k: &ExactKinematics) -> Result<Pitch, DeriveError> {
+pub fn pitch(
+    ctx: &mut Context,
+    series: &mut Series,
+    model: &ModelDefinition,
+    k: &ExactKinematics,
+) -> Result<Pitch, DeriveError> {
     let condition = k.front_contact[2];
     let condition_series = series.expand(ctx, condition, 2)?;
     let condition_series = ctx.simplify(condition_series);
@@ -191,7 +196,12 @@ pub fn pitch(ctx: &mut Context, series: &mut Series, model: &ModelDefinition, k:
 }
 
 /// Series to order 2 of an exact vector, with the pitch replaced by its solution.
-fn reduce3(ctx: &mut Context, s: &mut Series, subs: &FxHashMap<ExprId, ExprId>, v: Vec3) -> Result<Vec3, DeriveError> {
+fn reduce3(
+    ctx: &mut Context,
+    s: &mut Series,
+    subs: &FxHashMap<ExprId, ExprId>,
+    v: Vec3,
+) -> Result<Vec3, DeriveError> {
     let v = series3(ctx, s, v, 2)?;
     let mut out = v;
     for x in out.iter_mut() {
@@ -202,9 +212,18 @@ fn reduce3(ctx: &mut Context, s: &mut Series, subs: &FxHashMap<ExprId, ExprId>, 
     Ok(out)
 }
 
-fn reduce_mat(ctx: &mut Context, s: &mut Series, subs: &FxHashMap<ExprId, ExprId>, m: &Mat3) -> Result<Mat3, DeriveError> {
+fn reduce_mat(
+    ctx: &mut Context,
+    s: &mut Series,
+    subs: &FxHashMap<ExprId, ExprId>,
+    m: &Mat3,
+) -> Result<Mat3, DeriveError> {
     let m = series_mat(ctx, s, m, 2)?;
-    Ok([reduce3(ctx, s, subs, m[0])?, reduce3(ctx, s, subs, m[1])?, reduce3(ctx, s, subs, m[2])?])
+    Ok([
+        reduce3(ctx, s, subs, m[0])?,
+        reduce3(ctx, s, subs, m[1])?,
+        reduce3(ctx, s, subs, m[2])?,
+    ])
 }
 
 /// Body angular velocity `(R^T dR/dt)^vee` to second order.
@@ -277,7 +296,12 @@ pub fn expanded(
 }
 
 /// Step 3: the front contact position, heading and lean as series.
-pub fn auxiliary(ctx: &mut Context, s: &mut Series, model: &ModelDefinition, k: &ExpandedKinematics) -> Result<AuxiliaryRelations, DeriveError> {
+pub fn auxiliary(
+    ctx: &mut Context,
+    s: &mut Series,
+    model: &ModelDefinition,
+    k: &ExpandedKinematics,
+) -> Result<AuxiliaryRelations, DeriveError> {
     let c = model.coords;
     let a = k.front_axle;
     // Heading: the horizontal direction K x a is (-sin theta_f, cos theta_f).

@@ -42,7 +42,10 @@ pub struct LagrangeEquations {
 impl LagrangeEquations {
     /// The equation of coordinate `q`.
     pub fn of(&self, q: CoordId) -> &CoordinateEquation {
-        self.equations.iter().find(|e| e.coordinate == q).expect("a generalized coordinate")
+        self.equations
+            .iter()
+            .find(|e| e.coordinate == q)
+            .expect("a generalized coordinate")
     }
 }
 
@@ -119,7 +122,9 @@ pub fn equations(
         let op = ctx.sub(dp, dq);
         let operator = truncate1(ctx, s, op)?;
 
-        let partial = |ctx: &mut Context, v: Vec3| -> Vec3 { [ctx.diff(v[0], qd), ctx.diff(v[1], qd), ctx.diff(v[2], qd)] };
+        let partial = |ctx: &mut Context, v: Vec3| -> Vec3 {
+            [ctx.diff(v[0], qd), ctx.diff(v[1], qd), ctx.diff(v[2], qd)]
+        };
         let mut force_terms = Vec::new();
         for (frame, v) in [(Frame::Rear, vr), (Frame::Front, vf)] {
             let f = model.contact_forces[usize::from(frame == Frame::Front)];

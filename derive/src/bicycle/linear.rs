@@ -42,8 +42,9 @@ pub fn solve(
             if ctx.is_zero(f) {
                 continue;
             }
-            for c in col..size {
-                let t = s.mul(ctx, f, a[col][c], n)?;
+            let pivot_row = a[col].clone();
+            for (c, &pc) in pivot_row.iter().enumerate().skip(col) {
+                let t = s.mul(ctx, f, pc, n)?;
                 let v = ctx.sub(a[r][c], t);
                 a[r][c] = ctx.simplify(v);
             }

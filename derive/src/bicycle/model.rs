@@ -112,7 +112,15 @@ pub struct Coordinates {
 impl Coordinates {
     /// The seven generalized coordinates, in Hand's order of (3.9).
     pub fn generalized(&self) -> [CoordId; 7] {
-        [self.y_r, self.phi_r, self.phi_f, self.x_r, self.theta_r, self.chi_r, self.psi]
+        [
+            self.y_r,
+            self.phi_r,
+            self.phi_f,
+            self.x_r,
+            self.theta_r,
+            self.chi_r,
+            self.psi,
+        ]
     }
 }
 
@@ -129,7 +137,11 @@ pub enum Variant {
 
 impl Variant {
     /// All variants.
-    pub const ALL: [Variant; 3] = [Variant::SteerSpringDamper, Variant::FrontGyrostat, Variant::RearGyrostat];
+    pub const ALL: [Variant; 3] = [
+        Variant::SteerSpringDamper,
+        Variant::FrontGyrostat,
+        Variant::RearGyrostat,
+    ];
 
     /// The command-line name.
     pub fn name(self) -> &'static str {
@@ -212,7 +224,15 @@ fn tensor(ctx: &mut Context, p: &str) -> Mat3 {
     ]
 }
 
-fn rolling(ctx: &mut Context, frame: Frame, x: &str, y: &str, theta: &str, a: &str, phi: &str) -> RollingConstraint {
+fn rolling(
+    ctx: &mut Context,
+    frame: Frame,
+    x: &str,
+    y: &str,
+    theta: &str,
+    a: &str,
+    phi: &str,
+) -> RollingConstraint {
     let text = [
         format!("{x}' + {a}*{phi}'*sin({theta})"),
         format!("{y}' - {a}*{phi}'*cos({theta})"),

@@ -14,7 +14,7 @@
 use super::characteristic::{characteristic, Characteristic};
 use super::elimination::{reduce, ReducedEquations};
 use super::lagrange::LagrangeEquations;
-use super::{DeriveError, Derivation};
+use super::{Derivation, DeriveError};
 use crate::engine::{Context, ExprId, Series, View};
 
 /// One named quantity.
@@ -33,13 +33,48 @@ pub struct Quantity {
 /// The vocabulary, in dependency order (a definition uses only earlier names,
 /// raw parameters, and the wheel momenta `H_r`, `H_f`).
 pub const VOCABULARY: &[Quantity] = &[
-    Quantity { symbol: "d", latex: "d", definition: "h_f*sin(lambda) + l_f*cos(lambda) - c_f", number: "3.5" },
-    Quantity { symbol: "m_t", latex: "m_t", definition: "m_r + m_f", number: "A.20a" },
-    Quantity { symbol: "l_t", latex: "\\bar{l}_t", definition: "(m_r*l_r + m_f*(c_w + l_f))/m_t", number: "A.20a" },
-    Quantity { symbol: "h_t", latex: "\\bar{h}_t", definition: "(m_r*h_r + m_f*h_f)/m_t", number: "A.20a" },
-    Quantity { symbol: "nu", latex: "\\nu", definition: "m_f*d + c_f*m_t*l_t/c_w", number: "3.8" },
-    Quantity { symbol: "H_t", latex: "H_t", definition: "H_f + H_r", number: "3.11c" },
-    Quantity { symbol: "T_yy", latex: "T_{yy}", definition: "m_r*h_r^2 + R_yy + m_f*h_f^2 + F_yy", number: "3.11d" },
+    Quantity {
+        symbol: "d",
+        latex: "d",
+        definition: "h_f*sin(lambda) + l_f*cos(lambda) - c_f",
+        number: "3.5",
+    },
+    Quantity {
+        symbol: "m_t",
+        latex: "m_t",
+        definition: "m_r + m_f",
+        number: "A.20a",
+    },
+    Quantity {
+        symbol: "l_t",
+        latex: "\\bar{l}_t",
+        definition: "(m_r*l_r + m_f*(c_w + l_f))/m_t",
+        number: "A.20a",
+    },
+    Quantity {
+        symbol: "h_t",
+        latex: "\\bar{h}_t",
+        definition: "(m_r*h_r + m_f*h_f)/m_t",
+        number: "A.20a",
+    },
+    Quantity {
+        symbol: "nu",
+        latex: "\\nu",
+        definition: "m_f*d + c_f*m_t*l_t/c_w",
+        number: "3.8",
+    },
+    Quantity {
+        symbol: "H_t",
+        latex: "H_t",
+        definition: "H_f + H_r",
+        number: "3.11c",
+    },
+    Quantity {
+        symbol: "T_yy",
+        latex: "T_{yy}",
+        definition: "m_r*h_r^2 + R_yy + m_f*h_f^2 + F_yy",
+        number: "3.11d",
+    },
     Quantity {
         symbol: "T_zz",
         latex: "T_{zz}",
@@ -88,7 +123,11 @@ pub fn expand_names(ctx: &mut Context, e: ExprId, momenta: Momenta) -> Result<Ex
         Momenta::Constrained => ("C_r*V/a_r", "C_f*V/a_f"),
     };
     let wheel = [("H_r", hr), ("H_f", hf)];
-    let defs = VOCABULARY.iter().rev().map(|q| (q.symbol, q.definition)).chain(wheel);
+    let defs = VOCABULARY
+        .iter()
+        .rev()
+        .map(|q| (q.symbol, q.definition))
+        .chain(wheel);
     let mut out = e;
     for (symbol, definition) in defs {
         let name = parse(ctx, symbol)?;
@@ -119,7 +158,9 @@ pub struct NamedForms {
 /// A fixed, generic numeric point for prefiltering candidate recognitions.
 fn probe(ctx: &Context, e: ExprId) -> f64 {
     ctx.eval_named(e, &|name, k| {
-        let h = name.bytes().fold(k as u64 + 7, |h, b| h.wrapping_mul(31).wrapping_add(b as u64));
+        let h = name
+            .bytes()
+            .fold(k as u64 + 7, |h, b| h.wrapping_mul(31).wrapping_add(b as u64));
         Some(0.7 + (h % 997) as f64 / 830.0)
     })
 }
@@ -143,7 +184,11 @@ fn recognise(ctx: &mut Context, p: ExprId, table: &[(ExprId, ExprId)]) -> ExprId
         for &tp in p_terms.iter().take(6) {
             for &td in &raw_terms {
                 let Ok(k) = ctx.div(tp, td) else { continue };
-                if ctx.atoms(k).iter().any(|&a| matches!(ctx.view(a), View::Coord(..))) {
+                if ctx
+                    .atoms(k)
+                    .iter()
+                    .any(|&a| matches!(ctx.view(a), View::Coord(..)))
+                {
                     continue;
                 }
                 let kv = probe(ctx, k);
@@ -197,7 +242,10 @@ fn collect_definition(ctx: &mut Context, e: ExprId, named: ExprId, parts: &[Expr
 pub fn named_forms(ctx: &mut Context, s: &mut Series, d: &Derivation) -> Result<NamedForms, DeriveError> {
     // Recognition table: named expression -> raw (unconstrained) definition.
     let mut table = Vec::new();
-    for text in ["T_yy", "T_zz", "T_yz", "F_ll", "F_ly", "F_lz", "m_t*h_t", "m_t*l_t", "m_f*d", "nu", "H_t", "H_f", "H_r", "m_t"] {
+    for text in [
+        "T_yy", "T_zz", "T_yz", "F_ll", "F_ly", "F_lz", "m_t*h_t", "m_t*l_t", "m_f*d", "nu", "H_t", "H_f",
+        "H_r", "m_t",
+    ] {
         let named = parse(ctx, text)?;
         let raw = expand_names(ctx, named, Momenta::Unconstrained)?;
         let raw = ctx.simplify(raw);

@@ -50,7 +50,11 @@ pub fn mat_vec(ctx: &mut Context, m: &Mat3, v: Vec3) -> Vec3 {
 
 /// The transpose.
 pub fn transpose(m: &Mat3) -> Mat3 {
-    [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]]
+    [
+        [m[0][0], m[1][0], m[2][0]],
+        [m[0][1], m[1][1], m[2][1]],
+        [m[0][2], m[1][2], m[2][2]],
+    ]
 }
 
 /// `a b`.
@@ -116,16 +120,30 @@ pub fn axial(w: &Mat3) -> Vec3 {
 
 /// Series of every component to order `n`.
 pub fn series3(ctx: &mut Context, s: &mut Series, v: Vec3, n: u32) -> Result<Vec3, EngineError> {
-    Ok([s.expand(ctx, v[0], n)?, s.expand(ctx, v[1], n)?, s.expand(ctx, v[2], n)?])
+    Ok([
+        s.expand(ctx, v[0], n)?,
+        s.expand(ctx, v[1], n)?,
+        s.expand(ctx, v[2], n)?,
+    ])
 }
 
 /// Series of every entry to order `n`.
 pub fn series_mat(ctx: &mut Context, s: &mut Series, m: &Mat3, n: u32) -> Result<Mat3, EngineError> {
-    Ok([series3(ctx, s, m[0], n)?, series3(ctx, s, m[1], n)?, series3(ctx, s, m[2], n)?])
+    Ok([
+        series3(ctx, s, m[0], n)?,
+        series3(ctx, s, m[1], n)?,
+        series3(ctx, s, m[2], n)?,
+    ])
 }
 
 /// Truncated product of two series matrices.
-pub fn series_mat_mul(ctx: &mut Context, s: &mut Series, a: &Mat3, b: &Mat3, n: u32) -> Result<Mat3, EngineError> {
+pub fn series_mat_mul(
+    ctx: &mut Context,
+    s: &mut Series,
+    a: &Mat3,
+    b: &Mat3,
+    n: u32,
+) -> Result<Mat3, EngineError> {
     let bt = transpose(b);
     let mut out = [[ctx.zero(); 3]; 3];
     for (i, row) in out.iter_mut().enumerate() {
@@ -137,7 +155,13 @@ pub fn series_mat_mul(ctx: &mut Context, s: &mut Series, a: &Mat3, b: &Mat3, n: 
 }
 
 /// Truncated `m v` of series.
-pub fn series_mat_vec(ctx: &mut Context, s: &mut Series, m: &Mat3, v: Vec3, n: u32) -> Result<Vec3, EngineError> {
+pub fn series_mat_vec(
+    ctx: &mut Context,
+    s: &mut Series,
+    m: &Mat3,
+    v: Vec3,
+    n: u32,
+) -> Result<Vec3, EngineError> {
     Ok([
         series_dot(ctx, s, m[0], v, n)?,
         series_dot(ctx, s, m[1], v, n)?,
@@ -146,7 +170,13 @@ pub fn series_mat_vec(ctx: &mut Context, s: &mut Series, m: &Mat3, v: Vec3, n: u
 }
 
 /// Truncated `a . b` of series.
-pub fn series_dot(ctx: &mut Context, s: &mut Series, a: Vec3, b: Vec3, n: u32) -> Result<ExprId, EngineError> {
+pub fn series_dot(
+    ctx: &mut Context,
+    s: &mut Series,
+    a: Vec3,
+    b: Vec3,
+    n: u32,
+) -> Result<ExprId, EngineError> {
     let mut t = Vec::with_capacity(3);
     for k in 0..3 {
         t.push(s.mul(ctx, a[k], b[k], n)?);
@@ -155,7 +185,13 @@ pub fn series_dot(ctx: &mut Context, s: &mut Series, a: Vec3, b: Vec3, n: u32) -
 }
 
 /// Truncated `a x b` of series.
-pub fn series_cross(ctx: &mut Context, s: &mut Series, a: Vec3, b: Vec3, n: u32) -> Result<Vec3, EngineError> {
+pub fn series_cross(
+    ctx: &mut Context,
+    s: &mut Series,
+    a: Vec3,
+    b: Vec3,
+    n: u32,
+) -> Result<Vec3, EngineError> {
     let mut out = zero3(ctx);
     for (k, (i, j)) in [(1, 2), (2, 0), (0, 1)].into_iter().enumerate() {
         let x = s.mul(ctx, a[i], b[j], n)?;

@@ -90,6 +90,7 @@ pub struct Context {
     symbols: Vec<String>,
     coords: Vec<String>,
     names: FxHashMap<String, Name>,
+    latex_names: FxHashMap<String, String>,
     pub(crate) caches: super::ops::Caches,
     zero: ExprId,
     one: ExprId,
@@ -147,6 +148,7 @@ impl Context {
             symbols: Vec::new(),
             coords: Vec::new(),
             names: FxHashMap::default(),
+            latex_names: FxHashMap::default(),
             caches: Default::default(),
             zero: ExprId(0),
             one: ExprId(0),
@@ -340,6 +342,17 @@ impl Context {
         self.intern(Key::Coord(c, order))
     }
 
+    /// Sets how the LaTeX printer writes the parameter `name` (e.g. `F_ll` as
+    /// `F'_{\lambda\lambda}`).
+    pub fn set_latex_name(&mut self, name: &str, latex: &str) {
+        self.latex_names.insert(name.to_owned(), latex.to_owned());
+    }
+
+    /// The LaTeX override of a parameter's name, if one was set.
+    pub fn latex_name(&self, name: &str) -> Option<&str> {
+        self.latex_names.get(name).map(String::as_str)
+    }
+
     /// A parameter's name.
     pub fn symbol_name(&self, s: SymbolId) -> &str {
         &self.symbols[s.0 as usize]
@@ -483,10 +496,7 @@ impl Context {
         }
         match (self.view(a), self.view(b)) {
             (View::Num(x), View::Num(y)) => x.cmp(y),
-            (View::Sym(x), View::Sym(y)) => self
-                .symbol_name(x)
-                .cmp(self.symbol_name(y))
-                .then(x.cmp(&y)),
+            (View::Sym(x), View::Sym(y)) => self.symbol_name(x).cmp(self.symbol_name(y)).then(x.cmp(&y)),
             (View::Coord(x, i), View::Coord(y, j)) => self
                 .coord_name(x)
                 .cmp(self.coord_name(y))

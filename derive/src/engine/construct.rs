@@ -5,6 +5,19 @@ use super::arena::{Context, ExprId, Factors, Func, View};
 use super::error::EngineError;
 use super::rational::Rational;
 
+/// Exact numeric powers are evaluated only while the result stays below
+/// this many bits; beyond, `pow` reports [`EngineError::TooLarge`].
+pub const MAX_NUMBER_BITS: u64 = 1 << 16;
+
+/// `r^k` exactly, refusing results over [`MAX_NUMBER_BITS`].
+fn checked_powi(r: &Rational, k: i64) -> Result<Rational, EngineError> {
+    let bits = r.numer().bits().max(r.denom().bits());
+    if bits.saturating_mul(k.unsigned_abs()) > MAX_NUMBER_BITS {
+        return Err(EngineError::TooLarge(format!("({r})^{k}")));
+    }
+    r.powi(k).ok_or(EngineError::DivisionByZero)
+}
+
 impl Context {
     /// The canonical sum of `terms`.
     pub fn add(&mut self, terms: &[ExprId]) -> ExprId {
@@ -185,7 +198,11 @@ impl Context {
         }
         let mut nodes: Vec<ExprId> = Vec::with_capacity(pairs.len() + 1);
         for (b, e) in &pairs {
-            let f = if e.is_one() { *b } else { self.pow_node(*b, e.clone()) };
+            let f = if e.is_one() {
+                *b
+            } else {
+                self.pow_node(*b, e.clone())
+            };
             nodes.push(f);
         }
         if nodes.is_empty() {
@@ -257,13 +274,23 @@ impl Context {
     /// Records `base^e`; a sum raised to an integer power enters as its
     /// primitive part, its content going to the coefficient, so that
     /// `(2*a + 2*b)/y` and `2*((a + b)/y)` are the same product.
-    fn push_factor(&mut self, base: ExprId, e: Rational, coeff: &mut Rational, pairs: &mut Vec<(ExprId, Rational)>) {
+    fn push_factor(
+        &mut self,
+        base: ExprId,
+        e: Rational,
+        coeff: &mut Rational,
+        pairs: &mut Vec<(ExprId, Rational)>,
+    ) {
         if let (View::Add(_), Some(k)) = (self.view(base), e.to_i64()) {
             let (content, primitive) = self.primitive(base);
-            if !content.is_one() {
-                *coeff = coeff.mul(&content.powi(k).expect("content of a sum is nonzero"));
+            match checked_powi(&content, k) {
+                Ok(c) => {
+                    *coeff = coeff.mul(&c);
+                    pairs.push((primitive, e));
+                }
+                // An absurd power of a sum keeps its content inside.
+                Err(_) => pairs.push((base, e)),
             }
-            pairs.push((primitive, e));
         } else {
             pairs.push((base, e));
         }
@@ -352,7 +379,7 @@ impl Context {
                     };
                 }
                 if let Some(k) = exp.to_i64() {
-                    let v = r.powi(k).ok_or(EngineError::DivisionByZero)?;
+                    let v = checked_powi(&r, k)?;
                     return Ok(self.num(v));
                 }
                 if let (Some(p), Some(q)) = (
@@ -360,7 +387,7 @@ impl Context {
                     num_traits::ToPrimitive::to_u32(&exp.denom()),
                 ) {
                     if let Some(root) = r.exact_root(q) {
-                        let v = root.powi(p).ok_or(EngineError::DivisionByZero)?;
+                        let v = checked_powi(&root, p)?;
                         return Ok(self.num(v));
                     }
                 }
@@ -376,14 +403,16 @@ impl Context {
             }
             View::Add(_) if exp.is_integer() => {
                 let (content, primitive) = self.primitive(base);
-                if content.is_one() {
-                    Ok(self.pow_node(base, exp))
-                } else {
-                    let k = exp.to_i64().ok_or_else(|| EngineError::NoExpansion(format!("exponent {exp} is too large")))?;
-                    let c = content.powi(k).expect("content of a sum is nonzero");
-                    let c = self.num(c);
-                    let p = self.pow_node(primitive, exp);
-                    Ok(self.mul(&[c, p]))
+                let pulled = exp.to_i64().and_then(|k| checked_powi(&content, k).ok());
+                match pulled {
+                    Some(c) if !content.is_one() => {
+                        let c = self.num(c);
+                        let p = self.pow_node(primitive, exp);
+                        Ok(self.mul(&[c, p]))
+                    }
+                    // Content 1, or an absurd power that keeps its content inside
+                    // (as `mul` does).
+                    _ => Ok(self.pow_node(base, exp)),
                 }
             }
             View::Mul(ch) if exp.is_integer() => {
@@ -397,7 +426,6 @@ impl Context {
             _ => Ok(self.pow_node(base, exp)),
         }
     }
-
 
     /// `sin(a)`, with `sin(0) = 0` and `sin(-x) = -sin(x)`.
     pub fn sin(&mut self, a: ExprId) -> ExprId {

@@ -8,9 +8,11 @@
 //! use whipple_derivation::engine::Context;
 //! let mut ctx = Context::new();
 //! let e = ctx.parse("sin(2*a) - 2*sin(a)*cos(a)").unwrap();
-//! assert!(ctx.is_zero(ctx.simplify(e)));
+//! let s = ctx.simplify(e);
+//! assert!(ctx.is_zero(s));
 //! let x = ctx.parse("x").unwrap();
-//! let d = ctx.diff(ctx.parse("x*x").unwrap(), x);
+//! let xx = ctx.parse("x*x").unwrap();
+//! let d = ctx.diff(xx, x);
 //! assert_eq!(d, ctx.parse("2*x").unwrap());
 //! ```
 

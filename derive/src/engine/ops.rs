@@ -182,7 +182,9 @@ impl Context {
                 if self.is_zero(db) {
                     self.zero()
                 } else {
-                    let lower = self.pow(b, n.sub(&Rational::ONE)).expect("b is nonzero where b^n exists");
+                    let lower = self
+                        .pow(b, n.sub(&Rational::ONE))
+                        .expect("b is nonzero where b^n exists");
                     let c = self.num(n);
                     self.mul(&[c, lower, db])
                 }
@@ -244,7 +246,9 @@ impl Context {
                 if self.is_zero(db) {
                     self.zero()
                 } else {
-                    let lower = self.pow(b, n.sub(&Rational::ONE)).expect("b is nonzero where b^n exists");
+                    let lower = self
+                        .pow(b, n.sub(&Rational::ONE))
+                        .expect("b is nonzero where b^n exists");
                     let c = self.num(n);
                     self.mul(&[c, lower, db])
                 }
@@ -336,7 +340,12 @@ impl Context {
         self.eval_memo(e, value_of, &mut memo)
     }
 
-    fn eval_memo(&self, e: ExprId, value_of: &dyn Fn(ExprId) -> Option<f64>, memo: &mut FxHashMap<ExprId, f64>) -> f64 {
+    fn eval_memo(
+        &self,
+        e: ExprId,
+        value_of: &dyn Fn(ExprId) -> Option<f64>,
+        memo: &mut FxHashMap<ExprId, f64>,
+    ) -> f64 {
         if let Some(&v) = memo.get(&e) {
             return v;
         }
@@ -421,7 +430,9 @@ impl Context {
         if !seen.insert(e) {
             return false;
         }
-        self.children(e).into_iter().any(|c| self.contains_memo(c, x, seen))
+        self.children(e)
+            .into_iter()
+            .any(|c| self.contains_memo(c, x, seen))
     }
 
     /// All parameter and coordinate atoms in `e`, in canonical order.

@@ -146,11 +146,11 @@ impl Context {
             let rate_target = match t[i].0 {
                 Tok::Ident(name) if matches!(t.get(i + 1), Some((Tok::Sym(b'\''), _))) => Some(name),
                 Tok::Ident("dot") => match (t.get(i + 1), t.get(i + 2), t.get(i + 3)) {
-                    (Some((Tok::Sym(b'('), _)), Some((Tok::Ident(n), _)), Some((Tok::Sym(b')' | b'\''), _)))
-                        if !is_function(n) =>
-                    {
-                        Some(*n)
-                    }
+                    (
+                        Some((Tok::Sym(b'('), _)),
+                        Some((Tok::Ident(n), _)),
+                        Some((Tok::Sym(b')' | b'\''), _)),
+                    ) if !is_function(n) => Some(*n),
                     _ => None,
                 },
                 _ => None,
@@ -344,7 +344,7 @@ impl<'a> Parser<'_, 'a> {
                 Some(r) => Ok(self.ctx.num(r)),
                 None => Err(ParseError {
                     position: at,
-                    expected: "a decimal number with an exponent below 10000".into(),
+                    expected: "a decimal number with at most 400 powers of ten".into(),
                     found: format!("'{text}'"),
                 }),
             },

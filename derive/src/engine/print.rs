@@ -203,7 +203,11 @@ impl Context {
             return format!("\\sqrt{{{}}}", self.to_latex(b));
         }
         let base = match self.view(b) {
-            View::Sym(s) => latex_name(self.symbol_name(s)),
+            View::Sym(s) => {
+                let name = self.symbol_name(s);
+                self.latex_name(name)
+                    .map_or_else(|| latex_name(name), str::to_owned)
+            }
             View::Coord(..) => self.latex_coord(b),
             View::Fun(f, a) => {
                 let name = if f == Func::Sin { "\\sin" } else { "\\cos" };
@@ -264,9 +268,8 @@ impl Context {
 
     fn mathml_term(&self, e: ExprId) -> String {
         let f = self.fraction(e);
-        let row = |parts: Vec<String>| -> String {
-            format!("<mrow>{}</mrow>", parts.join("<mo>&#x2062;</mo>"))
-        };
+        let row =
+            |parts: Vec<String>| -> String { format!("<mrow>{}</mrow>", parts.join("<mo>&#x2062;</mo>")) };
         let mut num: Vec<String> = Vec::new();
         if !f.coeff_num.is_one() || f.num.is_empty() {
             num.push(format!("<mn>{}</mn>", f.coeff_num));

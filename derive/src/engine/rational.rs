@@ -10,6 +10,9 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::cmp::Ordering;
 use std::fmt;
 
+/// The largest power of ten a decimal literal may carry (`1e400`).
+pub const MAX_DECIMAL_EXPONENT: u64 = 400;
+
 /// An exact rational number in lowest terms.
 #[derive(Clone, PartialEq, Eq, Hash)]
 pub struct Rational(Repr);
@@ -229,7 +232,8 @@ impl Rational {
         Some(Self::normalise_big(rn, rd))
     }
 
-    /// Parses a decimal literal such as `12`, `0.6` or `1.5e-3` exactly.
+    /// Parses a decimal literal such as `12`, `0.6` or `1.5e-3` exactly
+    /// (`None` when the power of ten exceeds [`MAX_DECIMAL_EXPONENT`]).
     pub fn parse_decimal(text: &str) -> Option<Rational> {
         let (mantissa, exponent) = match text.find(['e', 'E']) {
             Some(i) => (&text[..i], text[i + 1..].parse::<i64>().ok()?),
@@ -248,7 +252,7 @@ impl Rational {
         }
         let num: BigInt = digits.parse().ok()?;
         let scale = exponent.checked_sub(frac_part.len() as i64)?;
-        if scale.unsigned_abs() > 10_000 {
+        if scale.unsigned_abs() > MAX_DECIMAL_EXPONENT {
             return None;
         }
         let ten = BigInt::from(10);
@@ -325,14 +329,26 @@ mod tests {
         assert_eq!(sum.sub(&big), big);
         let sq = big.mul(&big);
         assert_eq!(sq.div(&big).unwrap(), big);
-        assert_eq!(Rational::integer(i64::MIN).neg().neg(), Rational::integer(i64::MIN));
+        assert_eq!(
+            Rational::integer(i64::MIN).neg().neg(),
+            Rational::integer(i64::MIN)
+        );
     }
 
     #[test]
     fn decimals_are_exact() {
-        assert_eq!(Rational::parse_decimal("0.6").unwrap(), Rational::new(3, 5).unwrap());
-        assert_eq!(Rational::parse_decimal("386.4").unwrap(), Rational::new(1932, 5).unwrap());
-        assert_eq!(Rational::parse_decimal("1.5e-3").unwrap(), Rational::new(3, 2000).unwrap());
+        assert_eq!(
+            Rational::parse_decimal("0.6").unwrap(),
+            Rational::new(3, 5).unwrap()
+        );
+        assert_eq!(
+            Rational::parse_decimal("386.4").unwrap(),
+            Rational::new(1932, 5).unwrap()
+        );
+        assert_eq!(
+            Rational::parse_decimal("1.5e-3").unwrap(),
+            Rational::new(3, 2000).unwrap()
+        );
         assert!(Rational::parse_decimal(".").is_none());
     }
 
@@ -341,7 +357,10 @@ mod tests {
         let q = Rational::new(9, 4).unwrap();
         assert_eq!(q.exact_root(2).unwrap(), Rational::new(3, 2).unwrap());
         assert!(Rational::integer(2).exact_root(2).is_none());
-        assert_eq!(Rational::integer(2).powi(-3).unwrap(), Rational::new(1, 8).unwrap());
+        assert_eq!(
+            Rational::integer(2).powi(-3).unwrap(),
+            Rational::new(1, 8).unwrap()
+        );
         assert!(Rational::ZERO.powi(-1).is_none());
     }
 }

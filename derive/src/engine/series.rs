@@ -281,7 +281,13 @@ impl Series {
     }
 
     /// `(s0 + d)^r = s0^r * sum_k binom(r, k) (d/s0)^k`.
-    fn binomial(&mut self, ctx: &mut Context, s: ExprId, r: &Rational, n: u32) -> Result<ExprId, EngineError> {
+    fn binomial(
+        &mut self,
+        ctx: &mut Context,
+        s: ExprId,
+        r: &Rational,
+        n: u32,
+    ) -> Result<ExprId, EngineError> {
         let (s0, d) = self.split0(ctx, s)?;
         if ctx.is_zero(d) {
             let p = ctx.pow(s0, r.clone())?;
@@ -360,7 +366,13 @@ impl Series {
     /// small quantities, to order `n`, given `f(0, 0) = 0` and an order-0
     /// `df/dy` that is not zero. Each pass fixes one more order:
     /// `y <- y - [f(x, y)]_k / f_y(0)`.
-    pub fn solve_implicit(&mut self, ctx: &mut Context, f: ExprId, y: ExprId, n: u32) -> Result<ExprId, EngineError> {
+    pub fn solve_implicit(
+        &mut self,
+        ctx: &mut Context,
+        f: ExprId,
+        y: ExprId,
+        n: u32,
+    ) -> Result<ExprId, EngineError> {
         if self.orders.atom_order(ctx, y) != 1 {
             return Err(EngineError::ImplicitSolve(format!(
                 "{} must be a small quantity of order 1",

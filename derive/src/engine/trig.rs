@@ -37,7 +37,10 @@ impl Context {
     }
 
     fn is_constant(&self, e: ExprId) -> bool {
-        !self.atoms(e).iter().any(|&a| matches!(self.view(a), View::Coord(..)))
+        !self
+            .atoms(e)
+            .iter()
+            .any(|&a| matches!(self.view(a), View::Coord(..)))
     }
 
     /// Rewrites `sin`/`cos` of constant integer combinations of atoms.

@@ -1,0 +1,193 @@
+//! `whipple derive`: the lean and steer equations, raw and in Hand's quantities.
+
+use crate::{CliError, Format};
+use serde_json::{json, Map, Value};
+use std::io::Write;
+use std::time::Instant;
+use whipple_derivation::bicycle::characteristic::LETTERS;
+use whipple_derivation::bicycle::model::{ModelDefinition, Variant};
+use whipple_derivation::bicycle::named::{named_forms, VOCABULARY};
+use whipple_derivation::bicycle::{derive, series, Derivation};
+use whipple_derivation::engine::{Context, ExprId};
+
+/// Entry names of the 2x2 matrices, row-major (lean, steer) x (chi_r, psi).
+const ENTRIES: [&str; 4] = ["chi_chi", "chi_psi", "psi_chi", "psi_psi"];
+
+fn entries(m: &[[ExprId; 2]; 2]) -> [ExprId; 4] {
+    [m[0][0], m[0][1], m[1][0], m[1][1]]
+}
+
+/// Runs the command.
+pub fn run(variant: Option<&str>, format: Format) -> Result<(), CliError> {
+    let variant = variant.and_then(Variant::from_name);
+    let mut ctx = Context::new();
+    let start = Instant::now();
+    let model = ModelDefinition::new(&mut ctx, variant);
+    let mut s = series(&ctx, &model);
+    let d = derive(&mut ctx, model)?;
+    let elapsed = start.elapsed();
+    let named = named_forms(&mut ctx, &mut s, &d)?;
+    for q in VOCABULARY {
+        ctx.set_latex_name(q.symbol, q.latex);
+    }
+    let name = variant.map_or("basic", Variant::name);
+    let out = match format {
+        Format::Json => json_output(&ctx, &d, name),
+        Format::Text => text_output(&ctx, &d, &named.reduced, name, elapsed.as_secs_f64()),
+        Format::Latex => latex_output(&ctx, &d, &named.reduced, name),
+    };
+    let mut stdout = std::io::stdout().lock();
+    stdout.write_all(out.as_bytes())?;
+    Ok(())
+}
+
+fn matrices(d: &Derivation) -> [(&'static str, [ExprId; 4]); 3] {
+    let r = &d.reduced;
+    [
+        ("M", entries(&r.mass)),
+        ("C", entries(&r.damping)),
+        ("K", entries(&r.stiffness)),
+    ]
+}
+
+fn json_output(ctx: &Context, d: &Derivation, name: &str) -> String {
+    let mut root = Map::new();
+    root.insert("model".into(), json!(name));
+    for (m, es) in matrices(d) {
+        let obj: Map<String, Value> = ENTRIES
+            .iter()
+            .zip(es)
+            .map(|(k, e)| (k.to_string(), json!(ctx.to_text(e))))
+            .collect();
+        root.insert(m.into(), Value::Object(obj));
+    }
+    let ch = &d.characteristic;
+    let obj: Map<String, Value> = LETTERS
+        .iter()
+        .zip(ch.coefficients)
+        .map(|(l, e)| (l.to_string(), json!(ctx.to_text(e))))
+        .collect();
+    root.insert("characteristic".into(), Value::Object(obj));
+    let obj: Map<String, Value> = ch
+        .velocity_symbols
+        .iter()
+        .map(|(n, _, raw)| (n.clone(), json!(ctx.to_text(*raw))))
+        .collect();
+    root.insert("velocity_coefficients".into(), Value::Object(obj));
+    let poly = |p: &std::collections::BTreeMap<u32, ExprId>| -> Value {
+        Value::Object(
+            p.iter()
+                .map(|(k, e)| (format!("V^{k}"), json!(ctx.to_text(*e))))
+                .collect(),
+        )
+    };
+    root.insert(
+        "routh_hurwitz".into(),
+        json!({
+            "BC-AD": poly(&ch.routh6),
+            "BCD-AD^2-EB^2": poly(&ch.routh7),
+            "in": "velocity coefficients",
+        }),
+    );
+    let mut text = serde_json::to_string_pretty(&Value::Object(root)).expect("JSON of strings serialises");
+    text.push('\n');
+    text
+}
+
+fn text_output(
+    ctx: &Context,
+    d: &Derivation,
+    named: &whipple_derivation::bicycle::elimination::ReducedEquations,
+    name: &str,
+    seconds: f64,
+) -> String {
+    let mut o = String::new();
+    o.push_str(&format!(
+        "whipple derive: the {name} bicycle, derived from its model definition in {:.1} ms ({} expression nodes)\n\n",
+        seconds * 1e3,
+        ctx.len()
+    ));
+    o.push_str("Lean (3.14) and steer (3.15) equations:\n");
+    o.push_str("  M_chi_chi chi_r'' + C_chi_chi chi_r' + K_chi_chi chi_r + M_chi_psi psi'' + C_chi_psi psi' + K_chi_psi psi = M_chi\n");
+    o.push_str("  M_psi_chi chi_r'' + C_psi_chi chi_r' + K_psi_chi chi_r + M_psi_psi psi'' + C_psi_psi psi' + K_psi_psi psi = M_psi\n\n");
+    let named_m = [
+        ("M", entries(&named.mass)),
+        ("C", entries(&named.damping)),
+        ("K", entries(&named.stiffness)),
+    ];
+    o.push_str("In Hand's named quantities (3.11; H_r = C_r V/a_r, H_f = C_f V/a_f):\n");
+    for (m, es) in named_m {
+        for (k, e) in ENTRIES.iter().zip(es) {
+            o.push_str(&format!("  {m}_{k} = {}\n", ctx.to_text(e)));
+        }
+    }
+    o.push_str("\nNamed quantities:\n");
+    for q in VOCABULARY {
+        o.push_str(&format!("  {} = {}   ({})\n", q.symbol, q.definition, q.number));
+    }
+    o.push_str("\nIn raw parameters:\n");
+    for (m, es) in matrices(d) {
+        for (k, e) in ENTRIES.iter().zip(es) {
+            o.push_str(&format!("  {m}_{k} = {}\n", ctx.to_text(e)));
+        }
+    }
+    let ch = &d.characteristic;
+    o.push_str(
+        "\nCharacteristic polynomial A s^4 + B s^3 + C s^2 + D s + E (3.17), velocity coefficients:\n",
+    );
+    for (n, _, raw) in &ch.velocity_symbols {
+        o.push_str(&format!("  {n} = {}\n", ctx.to_text(*raw)));
+    }
+    o.push_str("\nRouth-Hurwitz (from the Hurwitz matrix):\n");
+    for (k, e) in &ch.routh6 {
+        o.push_str(&format!("  BC - AD, coefficient of V^{k}: {}\n", ctx.to_text(*e)));
+    }
+    for (k, e) in &ch.routh7 {
+        o.push_str(&format!(
+            "  BCD - AD^2 - EB^2, coefficient of V^{k}: {}\n",
+            ctx.to_text(*e)
+        ));
+    }
+    o
+}
+
+fn latex_output(
+    ctx: &Context,
+    d: &Derivation,
+    named: &whipple_derivation::bicycle::elimination::ReducedEquations,
+    name: &str,
+) -> String {
+    let sym = |m: &str, k: &str| {
+        let (a, b) = k.split_once('_').expect("entry names have an underscore");
+        let g = |x: &str| if x == "chi" { "\\chi" } else { "\\psi" };
+        format!("\\mathcal{{{m}}}_{{{}{}}}", g(a), g(b))
+    };
+    let mut o = format!("% whipple derive --format latex: the {name} bicycle\n");
+    let blocks = [
+        (
+            "Hand's named quantities",
+            [
+                ("M", entries(&named.mass)),
+                ("C", entries(&named.damping)),
+                ("K", entries(&named.stiffness)),
+            ],
+        ),
+        ("raw parameters", matrices(d)),
+    ];
+    for (title, ms) in blocks {
+        o.push_str(&format!("% in {title}\n\\begin{{align*}}\n"));
+        for (m, es) in ms {
+            for (k, e) in ENTRIES.iter().zip(es) {
+                o.push_str(&format!("{} &= {} \\\\\n", sym(m, k), ctx.to_latex(e)));
+            }
+        }
+        o.push_str("\\end{align*}\n");
+    }
+    o.push_str("% characteristic polynomial velocity coefficients\n\\begin{align*}\n");
+    for (n, _, raw) in &d.characteristic.velocity_symbols {
+        let (l, p) = n.split_at(1);
+        o.push_str(&format!("{l}_{{{p}}} &= {} \\\\\n", ctx.to_latex(*raw)));
+    }
+    o.push_str("\\end{align*}\n");
+    o
+}

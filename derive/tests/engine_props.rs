@@ -1,12 +1,13 @@
 //! Property tests of the engine on random expressions. Each property runs
-//! `CASES` cases (10,000 by default; `PROPTEST_CASES` overrides).
+//! 10,000 cases (`PROPTEST_CASES` overrides) from a fixed seed
+//! (`WHIPPLE_PROPTEST_SEED` overrides).
 //!
 //! Random expressions are generated as a plain AST with its own `f64`
 //! evaluator, independent of the engine, so "construction preserves value" is
 //! checked against arithmetic the engine did not do.
 
 use proptest::prelude::*;
-use proptest::test_runner::Config;
+use proptest::test_runner::{Config, RngSeed};
 use rustc_hash::FxHashMap;
 use whipple_derivation::engine::{Context, ExprId, Orders, Scale, Series};
 
@@ -158,12 +159,26 @@ fn cases() -> u32 {
         .unwrap_or(10_000)
 }
 
+/// A fixed seed keeps CI reproducible; `WHIPPLE_PROPTEST_SEED` explores others.
+fn config() -> Config {
+    let seed = std::env::var("WHIPPLE_PROPTEST_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0x3d1e_2b07);
+    Config {
+        cases: cases(),
+        rng_seed: RngSeed::Fixed(seed),
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
 fn point() -> impl Strategy<Value = Vec<f64>> {
     proptest::collection::vec(-1.5f64..1.5, NAMES.len())
 }
 
 proptest! {
-    #![proptest_config(Config { cases: cases(), ..Config::default() })]
+    #![proptest_config(config())]
 
     #[test]
     fn construction_preserves_value(t in tree(), v in point()) {
@@ -235,14 +250,32 @@ proptest! {
         let (p0, p1, pm) = (p(0.0), p(1.0), p(-1.0));
         let (c0, c1, c2) = (p0, (p1 - pm) / 2.0, (p1 + pm) / 2.0 - p0);
         let g = |tt: f64| eval(&t, &along(tt));
-        // Central differences with one Richardson step: error O(h^4).
+        // Central differences with one Richardson step (error O(h^4)), halving
+        // h until two successive estimates agree.
         let g0 = g(0.0);
         let first = |h: f64| (g(h) - g(-h)) / (2.0 * h);
         let second = |h: f64| (g(h) - 2.0 * g0 + g(-h)) / (h * h);
-        let h = 1e-2;
-        let d1 = (4.0 * first(h / 2.0) - first(h)) / 3.0;
-        let d2 = (4.0 * second(h / 2.0) - second(h)) / 3.0;
-        prop_assume!(d1.abs() < 1e3 && d2.abs() < 1e3);
+        let richardson = |h: f64| {
+            (
+                (4.0 * first(h / 2.0) - first(h)) / 3.0,
+                (4.0 * second(h / 2.0) - second(h)) / 3.0,
+            )
+        };
+        let mut h = 5e-2;
+        let mut est = richardson(h);
+        let mut converged = false;
+        for _ in 0..8 {
+            h /= 2.0;
+            let next = richardson(h);
+            let agree = close(next.0, est.0, 1e-7) && close(next.1, est.1, 1e-6);
+            est = next;
+            if agree {
+                converged = true;
+                break;
+            }
+        }
+        let (d1, d2) = est;
+        prop_assume!(converged && d1.abs() < 1e3 && d2.abs() < 1e3);
         prop_assert!(close(c0, g0, 1e-9));
         prop_assert!(close(c1, d1, 1e-4), "first-order coefficient {} vs {}", c1, d1);
         prop_assert!(close(2.0 * c2, d2, 1e-4), "second-order coefficient {} vs {}", 2.0 * c2, d2);

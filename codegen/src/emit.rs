@@ -1,0 +1,358 @@
+//! Expressions to Rust tokens, with shared subexpressions bound once and an
+//! operation count of what is emitted.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+use rustc_hash::{FxHashMap, FxHashSet};
+use std::ops::AddAssign;
+use whipple_derivation::engine::{Context, ExprId, Func, Rational, View};
+
+/// Arithmetic emitted by the generator.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OperationCount {
+    /// Additions and subtractions.
+    pub add: u32,
+    /// Multiplications.
+    pub mul: u32,
+    /// Divisions.
+    pub div: u32,
+    /// Negations.
+    pub neg: u32,
+    /// Calls of `sin`, `cos`, `sqrt`, `powf`.
+    pub call: u32,
+}
+
+impl OperationCount {
+    /// Additions, multiplications, divisions and negations together.
+    pub fn arithmetic(&self) -> u32 {
+        self.add + self.mul + self.div + self.neg
+    }
+}
+
+impl AddAssign for OperationCount {
+    fn add_assign(&mut self, o: OperationCount) {
+        self.add += o.add;
+        self.mul += o.mul;
+        self.div += o.div;
+        self.neg += o.neg;
+        self.call += o.call;
+    }
+}
+
+/// How atoms and program symbols are written.
+pub struct Names {
+    /// Tokens for atoms (inputs, the speed, state entries).
+    pub atoms: FxHashMap<ExprId, TokenStream>,
+    /// Program symbols with their definitions, in a valid evaluation order.
+    pub definitions: Vec<(ExprId, String, ExprId)>,
+}
+
+/// Emits one function body.
+pub struct Body<'a> {
+    ctx: &'a Context,
+    names: &'a Names,
+    bound: FxHashMap<ExprId, TokenStream>,
+    lets: Vec<TokenStream>,
+    uses: FxHashMap<ExprId, u32>,
+    fresh: u32,
+    /// Operations emitted so far.
+    pub ops: OperationCount,
+}
+
+impl<'a> Body<'a> {
+    /// Prepares a body that computes `outputs`; every definition they need
+    /// (transitively) is emitted as a `let`, in order.
+    pub fn new(ctx: &'a Context, names: &'a Names, outputs: &[ExprId]) -> Body<'a> {
+        let mut body = Body {
+            ctx,
+            names,
+            bound: FxHashMap::default(),
+            lets: Vec::new(),
+            uses: FxHashMap::default(),
+            fresh: 0,
+            ops: OperationCount::default(),
+        };
+        let needed = body.needed(outputs);
+        // Count parents of every node over all needed values and outputs.
+        let mut roots: Vec<ExprId> = names
+            .definitions
+            .iter()
+            .filter(|d| needed.contains(&d.0))
+            .map(|d| d.2)
+            .collect();
+        roots.extend_from_slice(outputs);
+        let mut seen = FxHashSet::default();
+        let mut stack = roots.clone();
+        for r in &roots {
+            *body.uses.entry(*r).or_default() += 1;
+        }
+        while let Some(e) = stack.pop() {
+            if !seen.insert(e) {
+                continue;
+            }
+            for c in ctx.children(e) {
+                *body.uses.entry(c).or_default() += 1;
+                stack.push(c);
+            }
+        }
+        for (sym, name, value) in &names.definitions {
+            if needed.contains(sym) {
+                let v = body.expr(*value);
+                let ident = format_ident!("{}", name);
+                body.lets.push(quote! { let #ident = #v; });
+                body.bound.insert(*sym, quote! { #ident });
+            }
+        }
+        body
+    }
+
+    fn needed(&self, outputs: &[ExprId]) -> FxHashSet<ExprId> {
+        let defs: FxHashMap<ExprId, ExprId> = self.names.definitions.iter().map(|d| (d.0, d.2)).collect();
+        let mut needed = FxHashSet::default();
+        let mut stack: Vec<ExprId> = outputs.to_vec();
+        let mut seen = FxHashSet::default();
+        while let Some(e) = stack.pop() {
+            if !seen.insert(e) {
+                continue;
+            }
+            if let Some(&v) = defs.get(&e) {
+                needed.insert(e);
+                stack.push(v);
+            }
+            stack.extend(self.ctx.children(e));
+        }
+        needed
+    }
+
+    /// The `let` statements emitted so far.
+    pub fn statements(&self) -> &[TokenStream] {
+        &self.lets
+    }
+
+    fn is_compound(&self, e: ExprId) -> bool {
+        matches!(
+            self.ctx.view(e),
+            View::Add(_) | View::Mul(_) | View::Pow(..) | View::Fun(..)
+        )
+    }
+
+    /// Tokens for `e`, binding it first if it is shared.
+    pub fn expr(&mut self, e: ExprId) -> TokenStream {
+        self.fragment(e).0
+    }
+
+    fn fragment(&mut self, e: ExprId) -> (TokenStream, Prec) {
+        if let Some(t) = self.bound.get(&e) {
+            return (t.clone(), Prec::Atom);
+        }
+        if let Some(t) = self.names.atoms.get(&e) {
+            return (t.clone(), Prec::Atom);
+        }
+        let shared = self.uses.get(&e).copied().unwrap_or(0) > 1 && self.is_compound(e);
+        let (t, prec) = self.raw(e);
+        if shared {
+            (self.bind(e, t), Prec::Atom)
+        } else {
+            (t, prec)
+        }
+    }
+
+    /// `e` as an operand of `*` or `/`.
+    fn factor(&mut self, e: ExprId) -> TokenStream {
+        let (t, prec) = self.fragment(e);
+        if prec >= Prec::Sum {
+            quote! { (#t) }
+        } else {
+            t
+        }
+    }
+
+    /// `e` as the receiver of a method call.
+    fn receiver(&mut self, e: ExprId) -> TokenStream {
+        let (t, prec) = self.fragment(e);
+        if prec == Prec::Atom {
+            t
+        } else {
+            quote! { (#t) }
+        }
+    }
+
+    fn bind(&mut self, e: ExprId, t: TokenStream) -> TokenStream {
+        let ident = format_ident!("t{}", self.fresh);
+        self.fresh += 1;
+        self.lets.push(quote! { let #ident = #t; });
+        let r = quote! { #ident };
+        self.bound.insert(e, r.clone());
+        r
+    }
+
+    fn raw(&mut self, e: ExprId) -> (TokenStream, Prec) {
+        match self.ctx.view(e) {
+            View::Num(r) => {
+                let lit = Literal::f64_unsuffixed(r.to_f64().abs());
+                if r.is_negative() {
+                    self.ops.neg += 1;
+                    (quote! { -#lit }, Prec::Neg)
+                } else {
+                    (quote! { #lit }, Prec::Atom)
+                }
+            }
+            View::Sym(_) | View::Coord(..) => {
+                panic!("atom {} has no name in generated code", self.ctx.to_text(e))
+            }
+            View::Add(terms) => (self.sum(terms.to_vec()), Prec::Sum),
+            View::Mul(_) | View::Pow(..) => {
+                let (neg, t, prec) = self.product(e);
+                if neg {
+                    self.ops.neg += 1;
+                    if prec == Prec::Atom {
+                        (quote! { -#t }, Prec::Neg)
+                    } else {
+                        (quote! { -(#t) }, Prec::Neg)
+                    }
+                } else {
+                    (t, prec)
+                }
+            }
+            View::Fun(f, a) => {
+                let a = self.receiver(a);
+                self.ops.call += 1;
+                match f {
+                    Func::Sin => (quote! { #a.sin() }, Prec::Atom),
+                    Func::Cos => (quote! { #a.cos() }, Prec::Atom),
+                }
+            }
+        }
+    }
+
+    /// A term of a sum: its sign and its magnitude's tokens.
+    fn term(&mut self, t: ExprId) -> (bool, TokenStream) {
+        let shared = self.bound.contains_key(&t)
+            || (self.uses.get(&t).copied().unwrap_or(0) > 1 && self.is_compound(t));
+        if !shared && matches!(self.ctx.view(t), View::Mul(_) | View::Pow(..) | View::Num(_)) {
+            let (neg, body, _) = self.product(t);
+            (neg, body)
+        } else {
+            (false, self.expr(t))
+        }
+    }
+
+    fn sum(&mut self, terms: Vec<ExprId>) -> TokenStream {
+        let mut parts: Vec<(bool, TokenStream)> = terms.iter().map(|&t| self.term(t)).collect();
+        // Start from a positive term when there is one: no negation needed.
+        if let Some(i) = parts.iter().position(|p| !p.0) {
+            parts.swap(0, i);
+        }
+        let mut out = TokenStream::new();
+        for (i, (negative, body)) in parts.into_iter().enumerate() {
+            if i == 0 {
+                if negative {
+                    self.ops.neg += 1;
+                    out = quote! { -#body };
+                } else {
+                    out = body;
+                }
+            } else {
+                self.ops.add += 1;
+                out = if negative {
+                    quote! { #out - #body }
+                } else {
+                    quote! { #out + #body }
+                };
+            }
+        }
+        out
+    }
+
+    /// `|e|` as a product: its sign, tokens and precedence.
+    fn product(&mut self, e: ExprId) -> (bool, TokenStream, Prec) {
+        if let View::Num(r) = self.ctx.view(e) {
+            let lit = Literal::f64_unsuffixed(r.to_f64().abs());
+            return (r.is_negative(), quote! { #lit }, Prec::Atom);
+        }
+        let (c, factors) = self.ctx.split_coeff(e);
+        let negative = c.is_negative();
+        let c = if negative { c.neg() } else { c.clone() };
+        let factors = factors.as_slice().to_vec();
+        let mut num: Vec<TokenStream> = Vec::new();
+        let mut den: Vec<TokenStream> = Vec::new();
+        // A rational coefficient p/q: multiply by p, divide by q.
+        let (cn, cd) = (
+            Rational::from_big(c.numer(), 1.into()).expect("nonzero"),
+            Rational::from_big(c.denom(), 1.into()).expect("nonzero"),
+        );
+        if !cn.is_one() {
+            let lit = Literal::f64_unsuffixed(cn.to_f64());
+            num.push(quote! { #lit });
+        }
+        if !cd.is_one() {
+            let lit = Literal::f64_unsuffixed(cd.to_f64());
+            den.push(quote! { #lit });
+        }
+        for f in factors {
+            let (b, n) = self.ctx.split_pow(f);
+            let into_den = n.is_negative();
+            let k = if into_den { n.neg() } else { n.clone() };
+            let t = match k.to_i64() {
+                Some(k) => {
+                    let base = if k > 1 && self.is_compound(b) && !self.bound.contains_key(&b) {
+                        let (t, _) = self.raw(b);
+                        self.bind(b, t)
+                    } else {
+                        self.factor(b)
+                    };
+                    vec![base; k as usize]
+                }
+                None => {
+                    let base = self.receiver(b);
+                    self.ops.call += 1;
+                    if k == Rational::new(1, 2).expect("nonzero") {
+                        vec![quote! { #base.sqrt() }]
+                    } else {
+                        let lit = Literal::f64_unsuffixed(k.to_f64());
+                        vec![quote! { #base.powf(#lit) }]
+                    }
+                }
+            };
+            if into_den {
+                den.extend(t);
+            } else {
+                num.extend(t);
+            }
+        }
+        let mut ops = OperationCount::default();
+        let mut join = |parts: &[TokenStream]| -> TokenStream {
+            let mut it = parts.iter();
+            let first = it.next().cloned().unwrap_or_else(|| quote! { 1.0 });
+            it.fold(first, |acc, p| {
+                ops.mul += 1;
+                quote! { #acc * #p }
+            })
+        };
+        let n = join(&num);
+        let single = num.len() <= 1;
+        let (out, prec) = if den.is_empty() {
+            (n, if single { Prec::Atom } else { Prec::Product })
+        } else {
+            let d = join(&den);
+            let d = if den.len() > 1 {
+                quote! { (#d) }
+            } else {
+                d
+            };
+            ops.div += 1;
+            (quote! { #n / #d }, Prec::Product)
+        };
+        self.ops += ops;
+        (negative, out, prec)
+    }
+}
+
+/// How tightly an emitted fragment binds.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Debug)]
+enum Prec {
+    Atom,
+    Product,
+    Sum,
+    Neg,
+}

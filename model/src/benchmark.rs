@@ -1,0 +1,253 @@
+//! The benchmark bicycle of Meijaard, Papadopoulos, Ruina & Schwab (2007):
+//! its parameter set, its conversion to Hand's parameters, and its canonical
+//! form `M q'' + V C1 q' + (g K0 + V^2 K2) q = f` in roll `phi` and steer
+//! `delta`.
+//!
+//! Benchmark axes: x forward, y right, z down, origin at the rear contact.
+//! Hand's axes: x right, y forward, z up. Roll is Hand's lean (`phi =
+//! chi_r`); the benchmark's steer is positive to the right, Hand's to the
+//! left (`delta = -psi`), so the canonical matrices are Hand's with the
+//! off-diagonal entries negated. Hand's trail is normal to the steering axis:
+//! `c_f = c cos(lam)`.
+
+use crate::generated::{MatrixCoefficients, Parameters};
+use crate::params::{ParameterError, ParameterSet};
+
+/// The benchmark's 26 parameters (SI).
+pub const FIELDS: &[&str] = &[
+    "w", "c", "lam", "g", "rR", "mR", "IRxx", "IRyy", "xB", "zB", "mB", "IBxx", "IByy", "IBzz", "IBxz", "xH",
+    "zH", "mH", "IHxx", "IHyy", "IHzz", "IHxz", "rF", "mF", "IFxx", "IFyy",
+];
+
+/// A benchmark-form parameter set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Benchmark {
+    values: std::collections::BTreeMap<String, f64>,
+}
+
+/// One rigid body in the benchmark's x-z plane: mass, mass centre, inertia
+/// tensor components `I_xx, I_zz, I_xz` about its mass centre.
+struct Body {
+    m: f64,
+    x: f64,
+    z: f64,
+    ixx: f64,
+    izz: f64,
+    ixz: f64,
+}
+
+/// The combination of bodies: mass, mass centre, and tensor components about it.
+fn combine(bodies: &[Body]) -> Body {
+    let m: f64 = bodies.iter().map(|b| b.m).sum();
+    let (x, z) = if m > 0.0 {
+        (
+            bodies.iter().map(|b| b.m * b.x).sum::<f64>() / m,
+            bodies.iter().map(|b| b.m * b.z).sum::<f64>() / m,
+        )
+    } else {
+        (0.0, 0.0)
+    };
+    let mut out = Body {
+        m,
+        x,
+        z,
+        ixx: 0.0,
+        izz: 0.0,
+        ixz: 0.0,
+    };
+    for b in bodies {
+        let (dx, dz) = (b.x - x, b.z - z);
+        out.ixx += b.ixx + b.m * dz * dz;
+        out.izz += b.izz + b.m * dx * dx;
+        out.ixz += b.ixz - b.m * dx * dz;
+    }
+    out
+}
+
+impl Benchmark {
+    /// The published benchmark bicycle.
+    pub fn published() -> Benchmark {
+        let v = [
+            ("w", 1.02),
+            ("c", 0.08),
+            ("lam", std::f64::consts::PI / 10.0),
+            ("g", 9.81),
+            ("rR", 0.3),
+            ("mR", 2.0),
+            ("IRxx", 0.0603),
+            ("IRyy", 0.12),
+            ("xB", 0.3),
+            ("zB", -0.9),
+            ("mB", 85.0),
+            ("IBxx", 9.2),
+            ("IByy", 11.0),
+            ("IBzz", 2.8),
+            ("IBxz", 2.4),
+            ("xH", 0.9),
+            ("zH", -0.7),
+            ("mH", 4.0),
+            ("IHxx", 0.05892),
+            ("IHyy", 0.06),
+            ("IHzz", 0.00708),
+            ("IHxz", -0.00756),
+            ("rF", 0.35),
+            ("mF", 3.0),
+            ("IFxx", 0.1405),
+            ("IFyy", 0.28),
+        ];
+        Benchmark {
+            values: v.iter().map(|(k, x)| (k.to_string(), *x)).collect(),
+        }
+    }
+
+    /// As a parameter set (benchmark form, SI).
+    pub fn to_set(&self) -> ParameterSet {
+        let pairs: Vec<(&str, f64)> = self.values.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+        ParameterSet::new(crate::units::Units::Si, crate::params::Form::Benchmark, &pairs)
+    }
+
+    /// From a checked parameter set of benchmark form.
+    pub(crate) fn from_set(set: &ParameterSet) -> Result<Benchmark, ParameterError> {
+        if set.units != crate::units::Units::Si {
+            return Err(ParameterError::BadChoice {
+                field: "units",
+                found: set.units.name().into(),
+                allowed: "si (the benchmark form is SI)",
+            });
+        }
+        set.non_negative(&["mR", "mB", "mH", "mF"], "a mass")?;
+        set.non_negative(
+            &[
+                "IRxx", "IRyy", "IBxx", "IByy", "IBzz", "IHxx", "IHyy", "IHzz", "IFxx", "IFyy",
+            ],
+            "an inertia",
+        )?;
+        set.positive("w", "the wheelbase")?;
+        set.positive("rR", "a wheel radius")?;
+        set.positive("rF", "a wheel radius")?;
+        set.positive("g", "gravitational acceleration")?;
+        for (zz, xx) in [("IRzz", "IRxx"), ("IFzz", "IFxx")] {
+            if let Some(&v) = set.values.get(zz) {
+                if v != set.get(xx) && !set.ignore_unsupported {
+                    return Err(ParameterError::Unsupported {
+                        fields: vec![zz.into()],
+                        reason: format!(
+                            "a knife-edge wheel is axisymmetric ({zz} = {v} differs from {xx} = {}); \
+                             set ignore_unsupported = true to use {xx}",
+                            set.get(xx)
+                        ),
+                    });
+                }
+            }
+        }
+        let values = FIELDS.iter().map(|k| (k.to_string(), set.get(k))).collect();
+        Ok(Benchmark { values })
+    }
+
+    fn v(&self, k: &str) -> f64 {
+        self.values[k]
+    }
+
+    /// Hand's raw parameters of the same bicycle.
+    pub fn to_hand(&self) -> Result<Parameters, ParameterError> {
+        let v = |k| self.v(k);
+        let rear = combine(&[
+            Body {
+                m: v("mR"),
+                x: 0.0,
+                z: -v("rR"),
+                ixx: v("IRxx"),
+                izz: v("IRxx"),
+                ixz: 0.0,
+            },
+            Body {
+                m: v("mB"),
+                x: v("xB"),
+                z: v("zB"),
+                ixx: v("IBxx"),
+                izz: v("IBzz"),
+                ixz: v("IBxz"),
+            },
+        ]);
+        let front = combine(&[
+            Body {
+                m: v("mH"),
+                x: v("xH"),
+                z: v("zH"),
+                ixx: v("IHxx"),
+                izz: v("IHzz"),
+                ixz: v("IHxz"),
+            },
+            Body {
+                m: v("mF"),
+                x: v("w"),
+                z: -v("rF"),
+                ixx: v("IFxx"),
+                izz: v("IFxx"),
+                ixz: 0.0,
+            },
+        ]);
+        if rear.m == 0.0 && rear.ixx == 0.0 && rear.izz == 0.0 {
+            return Err(ParameterError::AllZero { part: "rear" });
+        }
+        if front.m == 0.0 && front.ixx == 0.0 && front.izz == 0.0 {
+            return Err(ParameterError::AllZero { part: "front" });
+        }
+        // Hand's y is the benchmark's x, Hand's z is minus the benchmark's z:
+        // R_yz = -integral(y z dm) = integral(x z dm) = -I_xz.
+        Ok(Parameters {
+            m_r: rear.m,
+            l_r: rear.x,
+            h_r: -rear.z,
+            R_yy: rear.ixx,
+            R_yz: -rear.ixz,
+            R_zz: rear.izz,
+            C_r: v("IRyy"),
+            a_r: v("rR"),
+            m_f: front.m,
+            l_f: front.x - v("w"),
+            h_f: -front.z,
+            F_yy: front.ixx,
+            F_yz: -front.ixz,
+            F_zz: front.izz,
+            C_f: v("IFyy"),
+            a_f: v("rF"),
+            c_w: v("w"),
+            c_f: v("c") * v("lam").cos(),
+            lambda: v("lam"),
+            g: v("g"),
+        })
+    }
+}
+
+/// The canonical form of Meijaard et al. in roll and steer (right positive).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Canonical {
+    /// Mass matrix.
+    pub m: [[f64; 2]; 2],
+    /// Damping per unit speed.
+    pub c1: [[f64; 2]; 2],
+    /// Stiffness per unit gravity.
+    pub k0: [[f64; 2]; 2],
+    /// Stiffness per unit speed squared.
+    pub k2: [[f64; 2]; 2],
+}
+
+impl Canonical {
+    /// From Hand's matrices: negate the roll-steer couplings (`delta = -psi`,
+    /// steer torque positive right) and divide the gravity stiffness by `g`.
+    pub fn from_hand(m: &MatrixCoefficients, g: f64) -> Canonical {
+        let flip = |a: [[f64; 2]; 2], scale: f64| {
+            [
+                [a[0][0] * scale, -a[0][1] * scale],
+                [-a[1][0] * scale, a[1][1] * scale],
+            ]
+        };
+        Canonical {
+            m: flip(m.m, 1.0),
+            c1: flip(m.c1, 1.0),
+            k0: flip(m.k0, 1.0 / g),
+            k2: flip(m.k2, 1.0),
+        }
+    }
+}

@@ -1,8 +1,11 @@
 //! The `whipple` command line.
 
+mod analysis_cmd;
 mod derive_cmd;
+mod plot;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// whipple: the linearized dynamics of the basic (Carvallo-Whipple) bicycle,
@@ -25,6 +28,20 @@ pub enum Format {
     Json,
 }
 
+/// Where the bicycle's parameters come from.
+#[derive(Args)]
+#[group(required = true, multiple = false)]
+struct Bicycle {
+    /// A built-in parameter set: primitive, primitive-wheels, negative-tilt,
+    /// trail, front-offset, schwinn-varsity, no-wheels, negative-trail, benchmark.
+    #[arg(long)]
+    preset: Option<String>,
+    /// A parameter file: TOML or JSON (keys `units`, `form` and the parameters)
+    /// or a BicycleParameters `.txt` file.
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Derive the lean and steer equations from the model definition and print them.
@@ -36,6 +53,42 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// The thesis's stability program: Routh-Hurwitz criteria against speed,
+    /// exact stable speed intervals, and an eigenvalue cross-check.
+    Stability {
+        #[command(flatten)]
+        bicycle: Bicycle,
+        /// Output format (text or json).
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+        /// First table speed (mph for the thesis's units, m/s for SI).
+        #[arg(long)]
+        from: Option<f64>,
+        /// Last table speed.
+        #[arg(long)]
+        to: Option<f64>,
+        /// Table step.
+        #[arg(long)]
+        step: Option<f64>,
+        /// Write an SVG plot of eigenvalues and criteria against speed.
+        #[arg(long, value_name = "FILE")]
+        plot: Option<PathBuf>,
+    },
+    /// The benchmark's canonical form M, C1, K0, K2 (roll, steer), eigenvalues
+    /// at the given speeds, and the weave and capsize speeds (m/s).
+    Canonical {
+        #[command(flatten)]
+        bicycle: Bicycle,
+        /// Speeds in m/s, comma separated (default 0,1,...,10).
+        #[arg(long, value_delimiter = ',')]
+        speeds: Option<Vec<f64>>,
+        /// Output format (json).
+        #[arg(long, value_enum, default_value_t = Format::Json)]
+        format: Format,
+        /// Write an SVG plot of the eigenvalues against speed.
+        #[arg(long, value_name = "FILE")]
+        plot: Option<PathBuf>,
+    },
 }
 
 /// A failure the command reports before exiting non-zero.
@@ -44,6 +97,9 @@ pub enum CliError {
     /// The derivation failed.
     #[error("derivation failed: {0}")]
     Derive(#[from] whipple_derivation::bicycle::DeriveError),
+    /// The input (preset, parameter file, option) is wrong.
+    #[error("{0}")]
+    Input(String),
     /// Writing the output failed.
     #[error("cannot write output: {0}")]
     Io(#[from] std::io::Error),
@@ -53,6 +109,41 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Derive { variant, format } => derive_cmd::run(variant.as_deref(), format),
+        Command::Stability {
+            bicycle,
+            format,
+            from,
+            to,
+            step,
+            plot,
+        } => analysis_cmd::Source::load(bicycle.preset.as_deref(), bicycle.params.as_deref()).and_then(
+            |source| {
+                let range = (from.is_some() || to.is_some() || step.is_some()).then(|| {
+                    let d = analysis_cmd::default_range(source.set.units);
+                    analysis_cmd::Range {
+                        from: from.unwrap_or(d.from),
+                        to: to.unwrap_or(d.to),
+                        step: step.unwrap_or(d.step),
+                    }
+                });
+                analysis_cmd::stability(&source, range, format, plot.as_ref())
+            },
+        ),
+        Command::Canonical {
+            bicycle,
+            speeds,
+            format,
+            plot,
+        } => {
+            if format != Format::Json {
+                Err(CliError::Input(
+                    "canonical: only --format json is supported".into(),
+                ))
+            } else {
+                analysis_cmd::Source::load(bicycle.preset.as_deref(), bicycle.params.as_deref())
+                    .and_then(|source| analysis_cmd::canonical(&source, speeds, plot.as_ref()))
+            }
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,10 +4,14 @@
 //! generated from the derivation at build time, and the stability analysis.
 
 /// The coefficient functions generated from the derivation by
-/// `whipple-codegen` (a browsable copy is `model/src/generated_coefficients.rs`).
+/// `whipple-codegen` at build time (a browsable copy, checked by a test, is
+/// `model/generated/coefficients.rs`).
 pub mod generated {
     include!(concat!(env!("OUT_DIR"), "/coefficients.rs"));
 }
+
+/// The text of the generated module, as the build script wrote it.
+pub const GENERATED_SOURCE: &str = include_str!(concat!(env!("OUT_DIR"), "/coefficients.rs"));
 
 pub mod benchmark;
 pub mod params;

@@ -10,7 +10,10 @@
 //! closed-form roots.
 
 use crate::generated::{Coefficients, MatrixCoefficients};
-use nalgebra::{Complex, Matrix2, SMatrix};
+use nalgebra::{Matrix2, SMatrix};
+
+/// A complex eigenvalue.
+pub type Complex = nalgebra::Complex<f64>;
 
 /// The first-order system matrix, state `[chi_r, psi, chi_r', psi']`.
 pub type StateMatrix = SMatrix<f64, 4, 4>;
@@ -147,6 +150,9 @@ fn scales(c: &Coefficients) -> [[f64; 3]; 7] {
     s
 }
 
+/// Grid speeds of the eigenvalue cross-check, besides one per interval and gap.
+const GRID: usize = 40;
+
 /// The result of [`analyse`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Analysis {
@@ -217,13 +223,34 @@ pub fn analyse(c: Coefficients) -> Result<Analysis, StabilityError> {
             samples.push(v);
         }
     }
+    // And a uniform grid up to twice the largest root of any criterion,
+    // skipping points too close to an interval end to decide by rounding.
+    let top = polys
+        .iter()
+        .flat_map(|p| positive_roots(*p))
+        .fold(0.0f64, f64::max)
+        .sqrt();
+    let top = if top > 0.0 { 2.0 * top } else { 1.0 };
+    for i in 1..=GRID {
+        let v = top * i as f64 / GRID as f64;
+        let near = intervals.iter().any(|iv| {
+            let close = |x: f64| (v - x).abs() <= 1e-6 * x.max(1e-300);
+            close(iv.low) || iv.high.is_some_and(close)
+        });
+        if !near {
+            samples.push(v);
+        }
+    }
     let mut cross_check = Vec::new();
     for v in samples {
         let inside = intervals
             .iter()
             .any(|iv| v > iv.low && iv.high.is_none_or(|h| v < h));
         let eig = eigenvalues(&c, v)?;
-        let stable = eig.iter().all(|z| z.re < 0.0);
+        // A real part within rounding of zero is not negative: with E
+        // identically zero the exact zero eigenvalue computes as +-1e-17.
+        let size = eig.iter().map(|z| z.norm()).fold(1.0, f64::max);
+        let stable = eig.iter().all(|z| z.re < -1e-9 * size);
         cross_check.push((v, stable, stable == inside));
     }
     Ok(Analysis {
@@ -283,7 +310,7 @@ pub fn characteristic(c: &Coefficients, v: f64) -> [f64; 5] {
 /// Eigenvalues at speed `v` from the 4x4 system (nalgebra), each polished by
 /// Newton steps on the characteristic polynomial; sorted by real, then
 /// imaginary part.
-pub fn eigenvalues(c: &Coefficients, v: f64) -> Result<[Complex<f64>; 4], StabilityError> {
+pub fn eigenvalues(c: &Coefficients, v: f64) -> Result<[Complex; 4], StabilityError> {
     let s = state_matrix(&c.matrices, v)?;
     let raw = s.complex_eigenvalues();
     let p = characteristic(c, v);
@@ -296,8 +323,8 @@ pub fn eigenvalues(c: &Coefficients, v: f64) -> Result<[Complex<f64>; 4], Stabil
 }
 
 /// Newton's method on `p` from `z`, keeping the better of each step.
-fn polish(p: &[f64; 5], mut z: Complex<f64>) -> Complex<f64> {
-    let eval = |z: Complex<f64>| {
+fn polish(p: &[f64; 5], mut z: Complex) -> Complex {
+    let eval = |z: Complex| {
         let mut f = Complex::new(p[0], 0.0);
         let mut df = Complex::new(0.0, 0.0);
         for &c in &p[1..] {

@@ -1,0 +1,181 @@
+//! Parameter files: the three forms, TOML, JSON and BicycleParameters text,
+//! and errors that name the field.
+
+use whipple_model::benchmark::Benchmark;
+use whipple_model::params::{Form, ParameterError, ParameterSet};
+use whipple_model::presets::{preset, NAMES};
+use whipple_model::units::Units;
+
+const SCHWINN_TOML: &str = r#"
+units = "thesis"
+form = "appendix-b"
+m_r = 200.0
+l_r = 20.0
+h_r = 50.0
+R_yp = 100000.0
+R_zp = 20000.0
+alpha_r = 60.0
+c_w = 41.0
+c_f = 1.0
+lambda = 15.0
+m_f = 10.0
+d = 2.0
+u = 30.0
+F_yp = 50.0
+F_zp = 2000.0
+alpha_f = 45.0
+Cr_over_ar = 50.0
+Cf_over_af = 50.0
+"#;
+
+fn toml(text: &str) -> Result<whipple_model::Parameters, ParameterError> {
+    ParameterSet::from_toml(text, "test.toml")?.to_hand()
+}
+
+#[test]
+fn toml_reproduces_the_preset() {
+    let from_file = toml(SCHWINN_TOML).unwrap();
+    let preset = preset("schwinn-varsity").unwrap().set.to_hand().unwrap();
+    assert_eq!(from_file, preset);
+}
+
+#[test]
+fn json_tensor_form_round_trips_a_preset() {
+    let p = preset("trail").unwrap().set.to_hand().unwrap();
+    let json = format!(
+        r#"{{"units": "si", "form": "tensor", "m_r": {}, "l_r": {}, "h_r": {}, "R_yy": {}, "R_yz": {}, "R_zz": {},
+            "C_r": {}, "a_r": {}, "m_f": {}, "l_f": {}, "h_f": {}, "F_yy": {}, "F_yz": {}, "F_zz": {}, "C_f": {},
+            "a_f": {}, "c_w": {}, "c_f": {}, "lambda": {}, "g": {}}}"#,
+        p.m_r,
+        p.l_r,
+        p.h_r,
+        p.R_yy,
+        p.R_yz,
+        p.R_zz,
+        p.C_r,
+        p.a_r,
+        p.m_f,
+        p.l_f,
+        p.h_f,
+        p.F_yy,
+        p.F_yz,
+        p.F_zz,
+        p.C_f,
+        p.a_f,
+        p.c_w,
+        p.c_f,
+        p.lambda,
+        p.g
+    );
+    let q = ParameterSet::from_json(&json, "test.json")
+        .unwrap()
+        .to_hand()
+        .unwrap();
+    assert_eq!(p, q);
+}
+
+#[test]
+fn bicycle_parameters_text_with_uncertainties() {
+    let b = Benchmark::published().to_set();
+    let text: String = b
+        .values
+        .iter()
+        .map(|(k, v)| format!("{k} = {v}+/-0.001\n"))
+        .collect();
+    let set = ParameterSet::from_bicycle_parameters(&text, "Benchmark.txt").unwrap();
+    assert!(set.notes.iter().any(|n| n.contains("uncertainties ignored")));
+    assert_eq!(set.to_hand().unwrap(), Benchmark::published().to_hand().unwrap());
+}
+
+#[test]
+fn every_preset_converts() {
+    for name in NAMES {
+        preset(name).unwrap().set.to_hand().unwrap();
+    }
+    assert!(preset("tandem").is_none());
+}
+
+fn error(text: &str) -> String {
+    toml(text).unwrap_err().to_string()
+}
+
+#[test]
+fn errors_name_the_field() {
+    let without = SCHWINN_TOML.replace("c_w = 41.0\n", "");
+    assert_eq!(error(&without), "missing field for the appendix-b form: c_w");
+    let extra = format!("{SCHWINN_TOML}rider_height = 1.8\n");
+    assert_eq!(
+        error(&extra),
+        "unknown field for the appendix-b form: rider_height"
+    );
+    let nan = SCHWINN_TOML.replace("h_r = 50.0", "h_r = nan");
+    assert_eq!(error(&nan), "field h_r: value NaN is not finite");
+    let neg = SCHWINN_TOML.replace("m_f = 10.0", "m_f = -10.0");
+    assert_eq!(error(&neg), "field m_f: a mass must not be negative, got -10");
+    let wb = SCHWINN_TOML.replace("c_w = 41.0", "c_w = 0.0");
+    assert_eq!(error(&wb), "field c_w: the wheelbase must be positive, got 0");
+    let zero_front = SCHWINN_TOML
+        .replace("m_f = 10.0", "m_f = 0.0")
+        .replace("F_yp = 50.0", "F_yp = 0.0")
+        .replace("F_zp = 2000.0", "F_zp = 0.0");
+    assert!(error(&zero_front).contains("front part is all zero"));
+    let text = SCHWINN_TOML.replace("l_r = 20.0", "l_r = \"twenty\"");
+    assert!(error(&text).contains("field l_r: expected a number"));
+    let units = SCHWINN_TOML.replace("units = \"thesis\"", "units = \"imperial\"");
+    assert!(error(&units).contains("field units"));
+    assert!(toml("m_r = ").unwrap_err().to_string().starts_with("test.toml:"));
+}
+
+#[test]
+fn zero_is_legal_where_the_thesis_uses_it() {
+    // Figure 5.12: R_yp = 0, F_yp = 0 and no wheel inertia.
+    preset("no-wheels").unwrap().set.to_hand().unwrap();
+}
+
+#[test]
+fn unsupported_benchmark_fields_are_errors_unless_ignored() {
+    let mut set = Benchmark::published().to_set();
+    set.values.insert("IRzz".into(), 0.1);
+    let err = set.to_hand().unwrap_err().to_string();
+    assert!(err.contains("IRzz") && err.contains("axisymmetric"), "{err}");
+    set.values.insert("mD".into(), 3.0);
+    set.values.remove("IRzz");
+    let err = set.to_hand().unwrap_err().to_string();
+    assert!(err.contains("mD"), "{err}");
+    set.ignore_unsupported = true;
+    set.to_hand().unwrap();
+}
+
+#[test]
+fn tensor_form_rejects_an_unphysical_inertia() {
+    let p = preset("trail").unwrap().set.to_hand().unwrap();
+    let mut set = ParameterSet::new(
+        Units::Si,
+        Form::Tensor,
+        &[
+            ("m_r", p.m_r),
+            ("l_r", p.l_r),
+            ("h_r", p.h_r),
+            ("R_yy", 1.0),
+            ("R_yz", 5.0),
+            ("R_zz", 1.0),
+            ("C_r", 0.1),
+            ("a_r", 0.3),
+            ("m_f", p.m_f),
+            ("l_f", p.l_f),
+            ("h_f", p.h_f),
+            ("F_yy", p.F_yy),
+            ("F_yz", p.F_yz),
+            ("F_zz", p.F_zz),
+            ("C_f", 0.1),
+            ("a_f", 0.3),
+            ("c_w", 1.0),
+            ("c_f", 0.05),
+            ("lambda", 0.3),
+        ],
+    );
+    let err = set.to_hand().unwrap_err().to_string();
+    assert!(err.contains("rear inertia") && err.contains("R_yz"), "{err}");
+    set.values.insert("R_yz".into(), 0.5);
+    set.to_hand().unwrap();
+}

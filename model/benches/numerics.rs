@@ -1,1 +1,160 @@
-fn main() {}
+//! Numerics benchmarks: the generated coefficients for one parameter set,
+//! exact stable intervals for a million random designs, eigenvalues at a
+//! thousand speeds, and the generated code against walking the engine's
+//! expression trees for the same quantities.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use whipple_model::benchmark::Benchmark;
+use whipple_model::generated::{coefficients, Parameters};
+use whipple_model::stability::{eigenvalues, stable_intervals};
+
+fn benchmark_bicycle() -> Parameters {
+    Benchmark::published().to_hand().unwrap()
+}
+
+/// Designs around the benchmark: every length, mass and inertia scaled by a
+/// factor in [0.8, 1.2], the tilt by [0.5, 1.5] (xorshift, fixed seed).
+fn designs(n: usize) -> Vec<Parameters> {
+    let base = benchmark_bicycle();
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move |lo: f64, hi: f64| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        lo + (hi - lo) * (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| {
+            let mut p = base;
+            for x in [
+                &mut p.m_r,
+                &mut p.l_r,
+                &mut p.h_r,
+                &mut p.R_yy,
+                &mut p.R_zz,
+                &mut p.C_r,
+                &mut p.m_f,
+                &mut p.l_f,
+                &mut p.h_f,
+                &mut p.F_yy,
+                &mut p.F_zz,
+                &mut p.C_f,
+                &mut p.c_w,
+                &mut p.c_f,
+            ] {
+                *x *= next(0.8, 1.2);
+            }
+            p.R_yz *= next(0.5, 1.5);
+            p.F_yz *= next(0.5, 1.5);
+            p.lambda *= next(0.5, 1.5);
+            p
+        })
+        .collect()
+}
+
+fn generated(c: &mut Criterion) {
+    let p = benchmark_bicycle();
+    c.bench_function("generated coefficients (one parameter set)", |b| {
+        b.iter(|| coefficients(black_box(&p)))
+    });
+}
+
+fn intervals(c: &mut Criterion) {
+    let ds = designs(1_000_000);
+    let mut group = c.benchmark_group("stable intervals");
+    group.sample_size(10);
+    group.bench_function("1e6 random designs (coefficients + exact intervals)", |b| {
+        b.iter(|| {
+            let mut stable = 0usize;
+            for p in &ds {
+                let k = coefficients(p);
+                stable += stable_intervals(&k).intervals.len();
+            }
+            stable
+        })
+    });
+    group.finish();
+}
+
+fn eigen(c: &mut Criterion) {
+    let k = coefficients(&benchmark_bicycle());
+    let speeds: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
+    c.bench_function("eigenvalues at 1000 speeds", |b| {
+        b.iter(|| {
+            speeds
+                .iter()
+                .map(|&v| eigenvalues(&k, v).unwrap()[3].re)
+                .sum::<f64>()
+        })
+    });
+}
+
+fn tree_walk(c: &mut Criterion) {
+    // The same 29 quantities (speed coefficients of M, C, K; a0..e2; v1, v3,
+    // r0, r2, r4) evaluated by walking the derivation's expression DAG.
+    use whipple_derivation::bicycle::{derive, model::ModelDefinition};
+    use whipple_derivation::engine::Context;
+    let mut ctx = Context::new();
+    let model = ModelDefinition::basic(&mut ctx);
+    let d = derive(&mut ctx, model).unwrap();
+    let ch = &d.characteristic;
+    let v = ctx.symbol("V");
+    let mut roots = Vec::new();
+    for m in [d.reduced.mass, d.reduced.damping, d.reduced.stiffness] {
+        for e in m.iter().flatten() {
+            for (_, coef) in ctx.collect(*e, &[v]) {
+                roots.push(coef);
+            }
+        }
+    }
+    for (_, _, raw) in &ch.velocity_symbols {
+        roots.push(*raw);
+    }
+    for e in ch
+        .routh6
+        .values()
+        .chain(ch.routh7.values())
+        .copied()
+        .collect::<Vec<_>>()
+    {
+        roots.push(ch.in_raw(&mut ctx, e).unwrap());
+    }
+    let p = benchmark_bicycle();
+    let value = |name: &str| -> Option<f64> {
+        Some(match name {
+            "m_r" => p.m_r,
+            "l_r" => p.l_r,
+            "h_r" => p.h_r,
+            "R_yy" => p.R_yy,
+            "R_yz" => p.R_yz,
+            "R_zz" => p.R_zz,
+            "C_r" => p.C_r,
+            "a_r" => p.a_r,
+            "m_f" => p.m_f,
+            "l_f" => p.l_f,
+            "h_f" => p.h_f,
+            "F_yy" => p.F_yy,
+            "F_yz" => p.F_yz,
+            "F_zz" => p.F_zz,
+            "C_f" => p.C_f,
+            "a_f" => p.a_f,
+            "c_w" => p.c_w,
+            "c_f" => p.c_f,
+            "lambda" => p.lambda,
+            "g" => p.g,
+            _ => return None,
+        })
+    };
+    let ctx = &ctx;
+    c.bench_function("tree walk of the same coefficients", |b| {
+        b.iter(|| {
+            roots
+                .iter()
+                .map(|&r| ctx.eval_named(r, &|n, _| value(n)))
+                .sum::<f64>()
+        })
+    });
+}
+
+criterion_group!(benches, generated, intervals, eigen, tree_walk);
+criterion_main!(benches);

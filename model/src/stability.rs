@@ -175,10 +175,22 @@ impl Analysis {
     }
 }
 
-/// Stable speed intervals in closed form, cross-checked against eigenvalues.
-pub fn analyse(c: Coefficients) -> Result<Analysis, StabilityError> {
-    let sc = scales(&c);
-    let mut polys = criterion_polynomials(&c);
+/// The exact stable intervals and what they were computed from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Intervals {
+    /// Criteria that vanish for every speed.
+    pub identically_zero: Vec<&'static str>,
+    /// Stable speed intervals, base units.
+    pub intervals: Vec<Interval>,
+    /// The criteria as polynomials in `V^2`, rounding zeros cleaned.
+    pub polynomials: [[f64; 3]; 7],
+}
+
+/// Stable speed intervals in closed form: the intersection of the sets
+/// where each criterion's polynomial in `V^2` is positive.
+pub fn stable_intervals(c: &Coefficients) -> Intervals {
+    let sc = scales(c);
+    let mut polys = criterion_polynomials(c);
     for (p, s) in polys.iter_mut().zip(sc) {
         *p = clean(*p, s);
     }
@@ -193,15 +205,32 @@ pub fn analyse(c: Coefficients) -> Result<Analysis, StabilityError> {
         set.clear();
     }
     for p in polys {
+        if set.is_empty() {
+            break;
+        }
         set = intersect(&set, &positive_set(p));
     }
-    let intervals: Vec<Interval> = set
+    let intervals = set
         .iter()
         .map(|&(lo, hi)| Interval {
             low: lo.sqrt(),
             high: hi.is_finite().then(|| hi.sqrt()),
         })
         .collect();
+    Intervals {
+        identically_zero,
+        intervals,
+        polynomials: polys,
+    }
+}
+
+/// Stable speed intervals in closed form, cross-checked against eigenvalues.
+pub fn analyse(c: Coefficients) -> Result<Analysis, StabilityError> {
+    let Intervals {
+        identically_zero,
+        intervals,
+        polynomials: polys,
+    } = stable_intervals(&c);
     // Sample inside every interval and every gap between them.
     let mut samples = Vec::new();
     let mut edges = vec![0.0];
@@ -322,7 +351,8 @@ pub fn eigenvalues(c: &Coefficients, v: f64) -> Result<[Complex; 4], StabilityEr
     Ok(out)
 }
 
-/// Newton's method on `p` from `z`, keeping the better of each step.
+/// Newton's method on `p` from `z`, keeping each step only while it
+/// reduces `|p|` (one polynomial evaluation per step).
 fn polish(p: &[f64; 5], mut z: Complex) -> Complex {
     let eval = |z: Complex| {
         let mut f = Complex::new(p[0], 0.0);
@@ -333,16 +363,17 @@ fn polish(p: &[f64; 5], mut z: Complex) -> Complex {
         }
         (f, df)
     };
-    for _ in 0..4 {
-        let (f, df) = eval(z);
-        if df.norm() == 0.0 {
+    let (mut f, mut df) = eval(z);
+    for _ in 0..3 {
+        if df.norm_sqr() == 0.0 {
             break;
         }
         let next = z - f / df;
-        if eval(next).0.norm() >= f.norm() {
+        let (fn_, dfn) = eval(next);
+        if fn_.norm_sqr() >= f.norm_sqr() {
             break;
         }
-        z = next;
+        (z, f, df) = (next, fn_, dfn);
     }
     if z.im.abs() <= 1e-12 * z.re.abs().max(1e-300) {
         z.im = 0.0;

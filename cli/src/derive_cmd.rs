@@ -27,13 +27,14 @@ pub fn run(variant: Option<&str>, format: Format) -> Result<(), CliError> {
     let d = derive(&mut ctx, model)?;
     let elapsed = start.elapsed();
     let named = named_forms(&mut ctx, &mut s, &d)?;
+    let radii = d.reduced.radii_only_in_momenta(&mut ctx, &d.model)?;
     for q in VOCABULARY {
         ctx.set_latex_name(q.symbol, q.latex);
     }
     let name = variant.map_or("basic", Variant::name);
     let out = match format {
         Format::Json => json_output(&ctx, &d, name),
-        Format::Text => text_output(&ctx, &d, &named.reduced, name, elapsed.as_secs_f64()),
+        Format::Text => text_output(&ctx, &d, &named.reduced, name, elapsed.as_secs_f64(), radii),
         Format::Latex => latex_output(&ctx, &d, &named.reduced, name),
     };
     let mut stdout = std::io::stdout().lock();
@@ -100,6 +101,7 @@ fn text_output(
     named: &whipple_derivation::bicycle::elimination::ReducedEquations,
     name: &str,
     seconds: f64,
+    radii_only_in_momenta: bool,
 ) -> String {
     let mut o = String::new();
     o.push_str(&format!(
@@ -121,6 +123,12 @@ fn text_output(
             o.push_str(&format!("  {m}_{k} = {}\n", ctx.to_text(e)));
         }
     }
+    o.push_str(if radii_only_in_momenta {
+        "\nWheel radii: with C_r = H_r a_r/V and C_f = H_f a_f/V no radius remains in M, C, K (checked),\n\
+         so the radii enter only through the wheel momenta.\n"
+    } else {
+        "\nWheel radii: they appear in M, C, K beyond the wheel momenta.\n"
+    });
     o.push_str("\nNamed quantities:\n");
     for q in VOCABULARY {
         o.push_str(&format!("  {} = {}   ({})\n", q.symbol, q.definition, q.number));

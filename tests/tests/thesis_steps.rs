@@ -227,29 +227,11 @@ fn step8_lean_and_steer_coefficients() {
 fn step8_wheel_radii_enter_only_through_the_wheel_momenta() {
     let mut f = Fixture::new(None);
     let r = f.d.reduced.clone();
-    // Replace C = H a / V: no a_r, a_f may remain.
-    let cr = f.e("C_r");
-    let cf = f.e("C_f");
-    let hr = f.e("H_r*a_r/V");
-    let hf = f.e("H_f*a_f/V");
+    let model = f.d.model.clone();
+    assert!(r.radii_only_in_momenta(&mut f.ctx, &model).unwrap());
+    // ...while the radii are genuinely there before the substitution.
     let ar = f.e("a_r");
-    let af = f.e("a_f");
-    let mut map = rustc_hash::FxHashMap::default();
-    map.insert(cr, hr);
-    map.insert(cf, hf);
-    for m in [r.mass, r.damping, r.stiffness] {
-        for row in m {
-            for e in row {
-                let x = f.ctx.subs(e, &map).unwrap();
-                let x = f.ctx.simplify(x);
-                assert!(
-                    !f.ctx.contains(x, ar) && !f.ctx.contains(x, af),
-                    "{}",
-                    f.ctx.to_text(x)
-                );
-            }
-        }
-    }
+    assert!(f.ctx.contains(r.damping[0][1], ar));
 }
 
 #[test]

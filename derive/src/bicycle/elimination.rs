@@ -281,3 +281,33 @@ pub fn reduce(
         contact_forces,
     })
 }
+
+impl ReducedEquations {
+    /// Whether M, C, K depend on the wheel radii only through the wheel
+    /// momenta `H_r = C_r V / a_r`, `H_f = C_f V / a_f`: after substituting
+    /// `C = H a / V`, no radius remains in any entry.
+    pub fn radii_only_in_momenta(
+        &self,
+        ctx: &mut Context,
+        model: &ModelDefinition,
+    ) -> Result<bool, DeriveError> {
+        let mut map = FxHashMap::default();
+        for (wheel, h) in [(&model.rear_wheel, "H_r"), (&model.front_wheel, "H_f")] {
+            let h = ctx.symbol(h);
+            let inv_v = ctx.inv(self.speed)?;
+            let value = ctx.mul(&[h, wheel.radius, inv_v]);
+            map.insert(wheel.polar_inertia, value);
+        }
+        let radii = [model.rear_wheel.radius, model.front_wheel.radius];
+        for m in [self.mass, self.damping, self.stiffness] {
+            for &e in m.iter().flatten() {
+                let x = ctx.subs(e, &map)?;
+                let x = ctx.simplify(x);
+                if radii.iter().any(|&r| ctx.contains(x, r)) {
+                    return Ok(false);
+                }
+            }
+        }
+        Ok(true)
+    }
+}

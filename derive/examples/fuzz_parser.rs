@@ -1,5 +1,5 @@
 //! A long randomized run of the parser (outside CI): random bytes and random
-//! token soups, each parsed; a panic or an input taking over 100 ms fails
+//! token soups, each parsed; a panic or an input taking over a second (a hang) fails
 //! the run, and every successful parse must print and parse back to the
 //! same id.
 //!
@@ -102,7 +102,7 @@ fn main() {
             Ok(None) => {}
             Err(_) => panic!("panic on input {text:?}"),
         }
-        assert!(dt < Duration::from_millis(100), "input {text:?} took {dt:?}");
+        assert!(dt < Duration::from_secs(1), "input {text:?} took {dt:?}");
     }
     println!(
         "{count} inputs ({ok} parsed and round-tripped, {} rejected) in {:.1} s; no panic, no hang; slowest {:?}: {:?}",

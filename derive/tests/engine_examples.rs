@@ -49,6 +49,8 @@ fn canonical_forms() {
     check!(c, id, "(x^2)^3" => "x^6");
     check!(c, id, "sqrt(x)*sqrt(x)" => "x");
     check!(c, id, "sqrt(9/4)" => "3/2");
+    check!(c, id, "sqrt(5)*sqrt(5)*sqrt(5)" => "5*sqrt(5)");
+    check!(c, id, "5^(-1/2)" => "sqrt(5)/5");
     check!(c, id, "0.6*x" => "3/5*x");
     check!(c, id, "x/x" => "1");
     check!(c, id, "sin(-x)" => "-sin(x)");
@@ -166,4 +168,15 @@ fn parse_errors_name_the_position() {
     assert_eq!(err.position, 6);
     c.parse("m").unwrap();
     assert!(c.parse("m'").is_err());
+}
+
+#[test]
+fn merged_square_roots_of_a_sum_are_normalised() {
+    // Found by the randomized parser run: sqrt(s)*sqrt(s) is the sum s, and
+    // as a factor it must take the same canonical form as s written out.
+    let mut c = Context::new();
+    check!(c, id, "sqrt(2 + (m/4)^2)*sqrt(2 + (m/4)^2)*m/(1 + y^2)" => "m*(2 + m^2/16)/(1 + y^2)");
+    let e = c.parse("sqrt(2 + (m/4)^2)*(sqrt(2 + (m/4)^2)*m)").unwrap();
+    let text = c.to_text(e);
+    assert_eq!(c.parse(&text).unwrap(), e, "{text}");
 }

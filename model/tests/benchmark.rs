@@ -128,6 +128,7 @@ fn setup() -> (whipple_model::generated::Coefficients, f64) {
 fn canonical_matrices_to_twelve_significant_digits() {
     let (c, g) = setup();
     let can = Canonical::from_hand(&c.matrices, g);
+    let mut worst = 0.0f64;
     for (name, got, want) in [
         ("M", can.m, M),
         ("C1", can.c1, C1),
@@ -138,6 +139,9 @@ fn canonical_matrices_to_twelve_significant_digits() {
             for j in 0..2 {
                 let (a, b) = (got[i][j], want[i][j]);
                 let err = (a - b).abs();
+                if b != 0.0 {
+                    worst = worst.max(err / b.abs());
+                }
                 assert!(
                     err <= 1e-12 * b.abs().max(1e-300) || err < 1e-13,
                     "{name}[{i}][{j}] = {a:.16e}, published {b:.16e}"
@@ -145,23 +149,27 @@ fn canonical_matrices_to_twelve_significant_digits() {
             }
         }
     }
+    println!("largest relative error of the canonical matrices: {worst:.1e}");
 }
 
 #[test]
 fn eigenvalue_table_to_1e_12() {
     let (c, _) = setup();
     // Table 2 lists eigenvalues at v = 0..10 m/s; both sides sorted by real, then imaginary part.
+    let mut worst = 0.0f64;
     for &(v, want) in TABLE {
         let got = eigenvalues(&c, v).unwrap();
         let mut want_sorted = want;
         want_sorted.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
         for (z, (re, im)) in got.iter().zip(want_sorted) {
+            worst = worst.max((z.re - re).abs()).max((z.im - im).abs());
             assert!(
                 (z.re - re).abs() < 1e-12 && (z.im - im).abs() < 1e-12,
                 "v = {v}: {z} vs {re} {im}"
             );
         }
     }
+    println!("largest absolute eigenvalue error over Table 2: {worst:.1e}");
 }
 
 #[test]
@@ -169,6 +177,7 @@ fn weave_and_capsize_speeds() {
     let (c, _) = setup();
     let weave = weave_speed(&c).unwrap();
     let capsize = capsize_speed(&c).unwrap();
+    println!("weave {weave:.12} m/s, capsize {capsize:.12} m/s");
     assert!((weave / 4.2923825363 - 1.0).abs() < 1e-9, "weave {weave}");
     assert!((capsize / 6.0242620154 - 1.0).abs() < 1e-9, "capsize {capsize}");
     let a = analyse(c).unwrap();

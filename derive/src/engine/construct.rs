@@ -160,15 +160,41 @@ impl Context {
                     continue;
                 }
                 if let View::Num(_) = self.view(base) {
-                    // A rational power of a number: absorb it when it is rational.
+                    // A power of a number: absorb it when it is rational,
+                    // re-flatten it when `pow` splits off an integer part.
                     if let Ok(p) = self.pow(base, e.clone()) {
-                        if let View::Num(v) = self.view(p) {
-                            coeff = coeff.mul(v);
-                            continue;
+                        match self.view(p) {
+                            View::Num(v) => {
+                                coeff = coeff.mul(v);
+                                continue;
+                            }
+                            View::Pow(b2, e2) if b2 == base && *e2 == e => {}
+                            _ => {
+                                redo.push(p);
+                                continue;
+                            }
                         }
                     }
                     kept.push((base, e));
                     continue;
+                }
+                // A sum whose merged exponent is an integer (sqrt(s)*sqrt(s))
+                // enters like any integer power of a sum: as its primitive
+                // part, its content going to the coefficient.
+                if let (View::Add(_), Some(k)) = (self.view(base), e.to_i64()) {
+                    let (content, primitive) = self.primitive(base);
+                    if !content.is_one() {
+                        if let Ok(c) = checked_powi(&content, k) {
+                            coeff = coeff.mul(&c);
+                            let p = if k == 1 {
+                                primitive
+                            } else {
+                                self.pow_node(primitive, e.clone())
+                            };
+                            redo.push(p);
+                            continue;
+                        }
+                    }
                 }
                 let suspect = matches!(self.view(base), View::Mul(_) | View::Pow(..));
                 if suspect {
@@ -389,6 +415,17 @@ impl Context {
                     if let Some(root) = r.exact_root(q) {
                         let v = checked_powi(&root, p)?;
                         return Ok(self.num(v));
+                    }
+                    // An irrational power: the integer part of the exponent
+                    // goes to a rational factor, the rest stays in [0, 1),
+                    // so 5^(3/2) and 5*sqrt(5) are one expression.
+                    let whole = p.div_euclid(q as i64);
+                    if whole != 0 {
+                        let rest = exp.sub(&Rational::integer(whole));
+                        let c = checked_powi(&r, whole)?;
+                        let c = self.num(c);
+                        let f = self.pow_node(base, rest);
+                        return Ok(self.mul(&[c, f]));
                     }
                 }
                 Ok(self.pow_node(base, exp))

@@ -226,10 +226,19 @@ proptest! {
         let (mut vp, mut vm) = (v.clone(), v.clone());
         vp[0] += h;
         vm[0] -= h;
-        let fd = (eval(&t, &vp) - eval(&t, &vm)) / (2.0 * h);
+        let (fp, fm) = (eval(&t, &vp), eval(&t, &vm));
+        let fd = (fp - fm) / (2.0 * h);
+        // The difference quotient's own rounding: eps |f| / h.
+        let rounding = 64.0 * f64::EPSILON * (fp.abs() + fm.abs()) / (2.0 * h);
         let got = value_at(&c, d, &atoms, &v);
         prop_assume!(fd.is_finite() && fd.abs() < 1e4);
-        prop_assert!(close(got, fd, 1e-4), "d/dx {} = {} vs {}", c.to_text(e), got, fd);
+        prop_assert!(
+            (got - fd).abs() <= 1e-4 * (1.0 + got.abs().max(fd.abs())) + rounding,
+            "d/dx {} = {} vs {}",
+            c.to_text(e),
+            got,
+            fd
+        );
     }
 
     #[test]

@@ -7,14 +7,22 @@ use std::path::Path;
 use whipple_model::generated::Coefficients;
 use whipple_model::stability::{criteria, eigenvalues, Analysis, CRITERIA};
 
-fn check_svg(path: &Path) -> Result<(), CliError> {
-    match path.extension().and_then(|e| e.to_str()) {
-        Some("svg") => Ok(()),
-        _ => Err(CliError::Input(format!(
+/// Draws into a white SVG canvas of `size` at `path` (only `.svg` names).
+fn with_svg(
+    path: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(&Area) -> Result<(), CliError>,
+) -> Result<(), CliError> {
+    if path.extension().and_then(|e| e.to_str()) != Some("svg") {
+        return Err(CliError::Input(format!(
             "--plot {}: only SVG output is supported (use a .svg file name)",
             path.display()
-        ))),
+        )));
     }
+    let root = SVGBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(draw_err)?;
+    draw(&root)?;
+    root.present().map_err(draw_err)
 }
 
 fn draw_err(e: impl std::fmt::Display) -> CliError {
@@ -126,59 +134,57 @@ pub fn stability(
     factor: f64,
     unit: &str,
 ) -> Result<(), CliError> {
-    check_svg(path)?;
-    let root = SVGBackend::new(path, (900, 900)).into_drawing_area();
-    root.fill(&WHITE).map_err(draw_err)?;
-    let (top, bottom) = root.split_vertically(450);
-    eigen_panel(&top, &format!("{name}: eigenvalues"), c, a, speeds, factor, unit)?;
-    // Criteria, each scaled by its largest magnitude over the range.
-    let values: Vec<[f64; 7]> = speeds.iter().map(|&s| criteria(c, s * factor)).collect();
-    let (lo, hi) = (
-        speeds.first().copied().unwrap_or(0.0),
-        speeds.last().copied().unwrap_or(1.0),
-    );
-    let mut chart = ChartBuilder::on(&bottom)
-        .caption(
-            format!("{name}: Routh-Hurwitz criteria (each / max |value|)"),
-            ("sans-serif", 18),
-        )
-        .margin(10)
-        .x_label_area_size(35)
-        .y_label_area_size(55)
-        .build_cartesian_2d(lo..hi, -1.05f64..1.05f64)
-        .map_err(draw_err)?;
-    chart
-        .configure_mesh()
-        .x_desc(format!("speed [{unit}]"))
-        .y_desc("criterion (positive = met)")
-        .draw()
-        .map_err(draw_err)?;
-    chart
-        .draw_series(LineSeries::new([(lo, 0.0), (hi, 0.0)], BLACK.mix(0.5)))
-        .map_err(draw_err)?;
-    for (k, label) in CRITERIA.iter().enumerate() {
-        let max = values.iter().map(|v| v[k].abs()).fold(0.0, f64::max);
-        if max == 0.0 {
-            continue;
-        }
-        let color = Palette99::pick(k).to_rgba();
+    with_svg(path, (900, 900), |root| {
+        let (top, bottom) = root.split_vertically(450);
+        eigen_panel(&top, &format!("{name}: eigenvalues"), c, a, speeds, factor, unit)?;
+        // Criteria, each scaled by its largest magnitude over the range.
+        let values: Vec<[f64; 7]> = speeds.iter().map(|&s| criteria(c, s * factor)).collect();
+        let (lo, hi) = (
+            speeds.first().copied().unwrap_or(0.0),
+            speeds.last().copied().unwrap_or(1.0),
+        );
+        let mut chart = ChartBuilder::on(&bottom)
+            .caption(
+                format!("{name}: Routh-Hurwitz criteria (each / max |value|)"),
+                ("sans-serif", 18),
+            )
+            .margin(10)
+            .x_label_area_size(35)
+            .y_label_area_size(55)
+            .build_cartesian_2d(lo..hi, -1.05f64..1.05f64)
+            .map_err(draw_err)?;
         chart
-            .draw_series(LineSeries::new(
-                speeds.iter().zip(&values).map(|(s, v)| (*s, v[k] / max)),
-                color.stroke_width(2),
-            ))
-            .map_err(draw_err)?
-            .label(*label)
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 15, y)], color.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(draw_err)?;
-    root.present().map_err(draw_err)?;
-    Ok(())
+            .configure_mesh()
+            .x_desc(format!("speed [{unit}]"))
+            .y_desc("criterion (positive = met)")
+            .draw()
+            .map_err(draw_err)?;
+        chart
+            .draw_series(LineSeries::new([(lo, 0.0), (hi, 0.0)], BLACK.mix(0.5)))
+            .map_err(draw_err)?;
+        for (k, label) in CRITERIA.iter().enumerate() {
+            let max = values.iter().map(|v| v[k].abs()).fold(0.0, f64::max);
+            if max == 0.0 {
+                continue;
+            }
+            let color = Palette99::pick(k).to_rgba();
+            chart
+                .draw_series(LineSeries::new(
+                    speeds.iter().zip(&values).map(|(s, v)| (*s, v[k] / max)),
+                    color.stroke_width(2),
+                ))
+                .map_err(draw_err)?
+                .label(*label)
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 15, y)], color.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(draw_err)?;
+        Ok(())
+    })
 }
 
 /// Eigenvalues against speed (the benchmark's figure), stable range shaded.
@@ -191,10 +197,7 @@ pub fn eigenvalues_only(
     factor: f64,
     unit: &str,
 ) -> Result<(), CliError> {
-    check_svg(path)?;
-    let root = SVGBackend::new(path, (900, 500)).into_drawing_area();
-    root.fill(&WHITE).map_err(draw_err)?;
-    eigen_panel(&root, &format!("{name}: eigenvalues"), c, a, speeds, factor, unit)?;
-    root.present().map_err(draw_err)?;
-    Ok(())
+    with_svg(path, (900, 500), |root| {
+        eigen_panel(root, &format!("{name}: eigenvalues"), c, a, speeds, factor, unit)
+    })
 }

@@ -189,11 +189,11 @@ fn step7_linearized_rolling_constraints() {
     assert!(f.d.reduced.forward.manifestly_positive);
 }
 
-#[test]
-fn step8_lean_and_steer_coefficients() {
-    let mut f = Fixture::new(None);
-    let r = f.d.reduced.clone();
-    let entries = [
+/// Every entry of M, C, K with the printed formula it must equal.
+fn matrix_entries(
+    r: &whipple_derivation::bicycle::elimination::ReducedEquations,
+) -> [(whipple_derivation::engine::ExprId, &'static str, &'static str); 12] {
+    [
         (r.mass[0][0], "3.14", "M_chi_chi"),
         (r.damping[0][0], "3.14", "C_chi_chi"),
         (r.stiffness[0][0], "3.14", "K_chi_chi"),
@@ -206,7 +206,14 @@ fn step8_lean_and_steer_coefficients() {
         (r.mass[1][0], "3.15", "M_psi_chi"),
         (r.damping[1][0], "3.15", "C_psi_chi"),
         (r.stiffness[1][0], "3.15", "K_psi_chi"),
-    ];
+    ]
+}
+
+#[test]
+fn step8_lean_and_steer_coefficients() {
+    let mut f = Fixture::new(None);
+    let r = f.d.reduced.clone();
+    let entries = matrix_entries(&r);
     for (derived, number, q) in entries {
         f.assert_matches(derived, number, Some(q), Constrained);
     }
@@ -335,17 +342,7 @@ fn named_quantities_reproduce_hands_forms() {
     let r = named.reduced;
     // Each named entry equals the printed one *as an expression in named
     // quantities*, with no definition expanded.
-    let entries = [
-        (r.mass[0][0], "3.14", "M_chi_chi"),
-        (r.mass[0][1], "3.14", "M_chi_psi"),
-        (r.damping[0][1], "3.14", "C_chi_psi"),
-        (r.stiffness[0][1], "3.14", "K_chi_psi"),
-        (r.mass[1][1], "3.15 matrix", "M_psi_psi"),
-        (r.damping[1][1], "3.15", "C_psi_psi"),
-        (r.stiffness[1][1], "3.15", "K_psi_psi"),
-        (r.damping[1][0], "3.15", "C_psi_chi"),
-        (r.stiffness[1][0], "3.15", "K_psi_chi"),
-    ];
+    let entries = matrix_entries(&r);
     for (e, number, q) in entries {
         let formula = whipple_reference::Reference::find(number, Some(q)).unwrap();
         let printed = whipple_reference::Reference::named(&mut f.ctx, formula).unwrap();

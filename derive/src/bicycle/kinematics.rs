@@ -5,7 +5,7 @@
 use super::model::{Frame, ModelDefinition};
 use super::vector::{
     add3, axial, dt3, dt_mat, mat_mul, mat_vec, rot_axis, rot_x, rot_y, rot_z, scale3, series3, series_mat,
-    series_mat_mul, sub3, transpose, Mat3, Vec3,
+    series_mat_mul, sub3, transpose, truncate3, Mat3, Vec3,
 };
 use super::DeriveError;
 use crate::engine::{Context, ExprId, Series};
@@ -203,13 +203,12 @@ fn reduce3(
     v: Vec3,
 ) -> Result<Vec3, DeriveError> {
     let v = series3(ctx, s, v, 2)?;
-    let mut out = v;
-    for x in out.iter_mut() {
-        let y = ctx.subs(*x, subs)?;
-        let y = s.truncate(ctx, y, 2)?;
-        *x = ctx.simplify(y);
-    }
-    Ok(out)
+    let v = [
+        ctx.subs(v[0], subs)?,
+        ctx.subs(v[1], subs)?,
+        ctx.subs(v[2], subs)?,
+    ];
+    Ok(truncate3(ctx, s, v, 2)?)
 }
 
 fn reduce_mat(
@@ -240,12 +239,7 @@ fn body_omega(ctx: &mut Context, s: &mut Series, r: &Mat3) -> Result<Vec3, Deriv
 
 fn velocity(ctx: &mut Context, s: &mut Series, p: Vec3) -> Result<Vec3, DeriveError> {
     let v = dt3(ctx, p);
-    let mut out = v;
-    for x in out.iter_mut() {
-        let y = s.truncate(ctx, *x, 2)?;
-        *x = ctx.simplify(y);
-    }
-    Ok(out)
+    Ok(truncate3(ctx, s, v, 2)?)
 }
 
 /// Series kinematics with the pitch eliminated.

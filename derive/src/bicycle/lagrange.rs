@@ -12,7 +12,7 @@
 use super::energies::{KineticEnergy, PotentialEnergy};
 use super::kinematics::{omega, rotation, ExpandedKinematics};
 use super::model::{Frame, ModelDefinition};
-use super::vector::{add3, scale3, series_cross, series_dot, series_mat_vec, sub3, Vec3};
+use super::vector::{add3, scale3, series_cross, series_dot, series_mat_vec, sub3, truncate3, Vec3};
 use super::DeriveError;
 use crate::engine::{Context, CoordId, ExprId, Series};
 
@@ -74,12 +74,7 @@ fn contact_point_velocity(
     let turn = series_cross(ctx, s, world, offset, 2)?;
     let vc = super::vector::dt3(ctx, centre);
     let v = add3(ctx, vc, turn);
-    let mut out = v;
-    for x in out.iter_mut() {
-        let y = s.truncate(ctx, *x, 2)?;
-        *x = ctx.simplify(y);
-    }
-    Ok(out)
+    Ok(truncate3(ctx, s, v, 2)?)
 }
 
 /// Step 6.

@@ -118,6 +118,16 @@ pub fn axial(w: &Mat3) -> Vec3 {
     [w[2][1], w[0][2], w[1][0]]
 }
 
+/// Every component of a series vector truncated at order `n` and simplified.
+pub fn truncate3(ctx: &mut Context, s: &mut Series, v: Vec3, n: u32) -> Result<Vec3, EngineError> {
+    let mut out = v;
+    for x in out.iter_mut() {
+        let y = s.truncate(ctx, *x, n)?;
+        *x = ctx.simplify(y);
+    }
+    Ok(out)
+}
+
 /// Series of every component to order `n`.
 pub fn series3(ctx: &mut Context, s: &mut Series, v: Vec3, n: u32) -> Result<Vec3, EngineError> {
     Ok([

@@ -2,6 +2,7 @@
 //! stable range shaded, and the Routh–Hurwitz criteria against speed.
 
 use crate::CliError;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::path::Path;
 use whipple_model::generated::Coefficients;
@@ -42,6 +43,42 @@ fn eigen_series(
 }
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A titled chart with speed on the horizontal axis and its mesh drawn.
+fn speed_chart<'a, 'b>(
+    area: &'a Area<'b>,
+    title: &str,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    unit: &str,
+    y_desc: &str,
+) -> Result<Chart<'a, 'b>, CliError> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(55)
+        .build_cartesian_2d(x, y)
+        .map_err(draw_err)?;
+    chart
+        .configure_mesh()
+        .x_desc(format!("speed [{unit}]"))
+        .y_desc(y_desc)
+        .draw()
+        .map_err(draw_err)?;
+    Ok(chart)
+}
+
+/// The legend of the series drawn so far.
+fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>) -> Result<(), CliError> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(draw_err)
+}
 
 fn eigen_panel(
     area: &Area,
@@ -67,19 +104,7 @@ fn eigen_panel(
     }
     let span = (ymax - ymin).max(1e-9);
     let (ymin, ymax) = (ymin - 0.05 * span, ymax + 0.05 * span);
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 18))
-        .margin(10)
-        .x_label_area_size(35)
-        .y_label_area_size(55)
-        .build_cartesian_2d(lo..hi, ymin..ymax)
-        .map_err(draw_err)?;
-    chart
-        .configure_mesh()
-        .x_desc(format!("speed [{unit}]"))
-        .y_desc("eigenvalue [1/s]")
-        .draw()
-        .map_err(draw_err)?;
+    let mut chart = speed_chart(area, title, lo..hi, ymin..ymax, unit, "eigenvalue [1/s]")?;
     for iv in &a.intervals {
         let x0 = (iv.low / factor).max(lo);
         let x1 = iv.high.map_or(hi, |h| (h / factor).min(hi));
@@ -101,27 +126,21 @@ fn eigen_panel(
         let re: Vec<(f64, f64)> = data.iter().map(|(s, z)| (*s, z[k].re)).collect();
         let im: Vec<(f64, f64)> = data.iter().map(|(s, z)| (*s, z[k].im)).collect();
         let s = chart
-            .draw_series(re.iter().map(|&p| Circle::new(p, 1, BLUE.filled())))
+            .draw_series(re.iter().map(|&p| Circle::new(p, 2, BLUE.filled())))
             .map_err(draw_err)?;
         if k == 0 {
             s.label("real part")
                 .legend(|(x, y)| Circle::new((x + 7, y), 3, BLUE.filled()));
         }
         let s = chart
-            .draw_series(im.iter().map(|&p| Circle::new(p, 1, RED.filled())))
+            .draw_series(im.iter().map(|&p| Circle::new(p, 2, RED.filled())))
             .map_err(draw_err)?;
         if k == 0 {
             s.label("imaginary part")
                 .legend(|(x, y)| Circle::new((x + 7, y), 3, RED.filled()));
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(draw_err)?;
-    Ok(())
+    legend(&mut chart)
 }
 
 /// Eigenvalues and criteria against speed, one SVG with two panels.
@@ -143,22 +162,15 @@ pub fn stability(
             speeds.first().copied().unwrap_or(0.0),
             speeds.last().copied().unwrap_or(1.0),
         );
-        let mut chart = ChartBuilder::on(&bottom)
-            .caption(
-                format!("{name}: Routh-Hurwitz criteria (each / max |value|)"),
-                ("sans-serif", 18),
-            )
-            .margin(10)
-            .x_label_area_size(35)
-            .y_label_area_size(55)
-            .build_cartesian_2d(lo..hi, -1.05f64..1.05f64)
-            .map_err(draw_err)?;
-        chart
-            .configure_mesh()
-            .x_desc(format!("speed [{unit}]"))
-            .y_desc("criterion (positive = met)")
-            .draw()
-            .map_err(draw_err)?;
+        let title = format!("{name}: Routh-Hurwitz criteria (each / max |value|)");
+        let mut chart = speed_chart(
+            &bottom,
+            &title,
+            lo..hi,
+            -1.05..1.05,
+            unit,
+            "criterion (positive = met)",
+        )?;
         chart
             .draw_series(LineSeries::new([(lo, 0.0), (hi, 0.0)], BLACK.mix(0.5)))
             .map_err(draw_err)?;
@@ -177,13 +189,7 @@ pub fn stability(
                 .label(*label)
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 15, y)], color.stroke_width(2)));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(draw_err)?;
-        Ok(())
+        legend(&mut chart)
     })
 }
 

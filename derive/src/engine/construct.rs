@@ -115,16 +115,24 @@ impl Context {
 
     /// `c * rest` for a coefficient-free `rest` (no distribution).
     fn with_coeff(&mut self, rest: ExprId, c: &Rational) -> ExprId {
-        if c.is_one() {
-            return rest;
-        }
-        let cn = self.num(c.clone());
-        let mut f = vec![cn];
-        match self.view(rest) {
-            View::Mul(ch) => f.extend_from_slice(ch),
-            _ => f.push(rest),
-        }
-        self.mul_node(&f)
+        let factors = match self.view(rest) {
+            View::Mul(ch) => ch.to_vec(),
+            _ => vec![rest],
+        };
+        self.term_from(c, &factors)
+    }
+
+    /// Every term of a sum multiplied by `r` (term order is unchanged).
+    fn scaled_terms(&mut self, terms: &[ExprId], r: &Rational) -> Vec<ExprId> {
+        terms
+            .iter()
+            .map(|&t| {
+                let (c, rest) = self.split_coeff(t);
+                let c = c.mul(r);
+                let rest = rest.as_slice().to_vec();
+                self.term_from(&c, &rest)
+            })
+            .collect()
     }
 
     /// The canonical product of `factors`.
@@ -243,15 +251,7 @@ impl Context {
                 View::Add(ch) => ch.to_vec(),
                 _ => unreachable!(),
             };
-            let scaled: Vec<ExprId> = terms
-                .iter()
-                .map(|&t| {
-                    let (c, rest) = self.split_coeff(t);
-                    let c = c.mul(&coeff);
-                    let rest = rest.as_slice().to_vec();
-                    self.term_from(&c, &rest)
-                })
-                .collect();
+            let scaled = self.scaled_terms(&terms, &coeff);
             return self.add(&scaled);
         }
         if !coeff.is_one() {
@@ -344,15 +344,7 @@ impl Context {
             (content, sum)
         } else {
             let inv = content.recip().expect("content is nonzero");
-            let scaled: Vec<ExprId> = terms
-                .iter()
-                .map(|&t| {
-                    let (c, rest) = self.split_coeff(t);
-                    let c = c.mul(&inv);
-                    let rest = rest.as_slice().to_vec();
-                    self.term_from(&c, &rest)
-                })
-                .collect();
+            let scaled = self.scaled_terms(&terms, &inv);
             (content, self.add_node(&scaled))
         };
         self.caches.primitive.insert(sum, result.clone());

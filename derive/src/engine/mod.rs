@@ -28,7 +28,7 @@ mod trig;
 
 pub use arena::{Context, CoordId, ExprId, Factors, Func, Name, SymbolId, View};
 pub use error::EngineError;
-pub use ops::{Monomial, Var};
+pub use ops::Monomial;
 pub use parse::ParseError;
 pub use rational::Rational;
 pub use series::{Orders, Scale, Series};

@@ -3,7 +3,7 @@
 //! Every operation returns a canonical expression with the same value as its
 //! input (property-tested in `tests/engine_props.rs`).
 
-use super::arena::{Context, CoordId, ExprId, Func, SymbolId, View};
+use super::arena::{Context, ExprId, Func, View};
 use super::error::EngineError;
 use super::rational::Rational;
 use rustc_hash::FxHashMap;
@@ -18,37 +18,10 @@ pub(crate) struct Caches {
     pub(crate) primitive: FxHashMap<ExprId, (Rational, ExprId)>,
 }
 
-/// A variable one can differentiate by: a parameter or the `k`-th derivative
-/// of a coordinate (`q`, `q'`, ...).
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
-pub enum Var {
-    /// A parameter.
-    Symbol(SymbolId),
-    /// `k`-th time derivative of a coordinate.
-    Coord(CoordId, u32),
-}
-
 /// A monomial key of [`Context::collect`]: the exponent of each chosen variable.
 pub type Monomial = Vec<u32>;
 
 impl Context {
-    /// The atom `v` as an expression.
-    pub fn var(&mut self, v: Var) -> ExprId {
-        match v {
-            Var::Symbol(_) => unreachable!("symbols are created by name"),
-            Var::Coord(c, k) => self.coord(c, k),
-        }
-    }
-
-    /// `e` as a variable, if it is an atom one can differentiate by.
-    pub fn as_var(&self, e: ExprId) -> Option<Var> {
-        match self.view(e) {
-            View::Sym(s) => Some(Var::Symbol(s)),
-            View::Coord(c, k) => Some(Var::Coord(c, k)),
-            _ => None,
-        }
-    }
-
     /// Fully expanded form: products and positive integer powers of sums are
     /// multiplied out; arguments of functions and bases of other powers are
     /// expanded recursively.

@@ -161,17 +161,6 @@ impl Series {
         Ok(ctx.add(&keep))
     }
 
-    /// The lowest order present in the expanded `e` (`None` for zero).
-    pub fn lowest_order(&mut self, ctx: &mut Context, e: ExprId) -> Result<Option<u32>, EngineError> {
-        let e = ctx.expand(e);
-        let mut lowest = None;
-        for t in ctx.terms(e) {
-            let o = self.term_order(ctx, t)?;
-            lowest = Some(lowest.map_or(o, |l: u32| l.min(o)));
-        }
-        Ok(lowest)
-    }
-
     /// The product of two series (expanded first if they are not), truncated at order `n`.
     pub fn mul(&mut self, ctx: &mut Context, a: ExprId, b: ExprId, n: u32) -> Result<ExprId, EngineError> {
         let ta = self.ordered_terms(ctx, a)?;

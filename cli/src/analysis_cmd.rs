@@ -10,7 +10,8 @@ use whipple_model::generated::{coefficients, Coefficients, Parameters};
 use whipple_model::params::ParameterSet;
 use whipple_model::presets::{preset, NAMES};
 use whipple_model::stability::{
-    analyse, capsize_speed, criteria, eigenvalues, violated, weave_speed, Analysis, CRITERIA,
+    analyse, capsize_speed, criteria, eigenvalues, stable_intervals, violated, weave_speed, Analysis,
+    Interval, CRITERIA,
 };
 use whipple_model::units::Units;
 
@@ -150,7 +151,15 @@ pub fn stability(
     let weave = weave_speed(&c).map(|v| v / factor);
     let capsize = capsize_speed(&c).map(|v| v / factor);
     if let Some(path) = plot_file {
-        plot::stability(path, &source.name, &c, &a, &speeds, factor, units.table_speed())?;
+        plot::stability(
+            path,
+            &source.name,
+            &c,
+            &a.intervals,
+            &speeds,
+            factor,
+            units.table_speed(),
+        )?;
     }
     let out = match format {
         Format::Json => stability_json(source, &c, &a, &rows, factor, weave, capsize),
@@ -225,9 +234,9 @@ fn stability_text(
     o
 }
 
-fn interval_json(a: &Analysis, factor: f64) -> Value {
+fn interval_json(intervals: &[Interval], factor: f64) -> Value {
     Value::Array(
-        a.intervals
+        intervals
             .iter()
             .map(|iv| json!([iv.low / factor, iv.high.map(|h| h / factor)]))
             .collect(),
@@ -268,7 +277,7 @@ fn stability_json(
         "routh7": { "r0": r.r0, "r2": r.r2, "r4": r.r4 },
         "identically_zero": a.identically_zero,
         "never_asymptotically_stable": !a.identically_zero.is_empty(),
-        "stable_intervals": interval_json(a, factor),
+        "stable_intervals": interval_json(&a.intervals, factor),
         "weave_speed": weave,
         "capsize_speed": capsize,
         "eigenvalue_check": {
@@ -308,10 +317,11 @@ pub fn canonical(
         let z = eigenvalues(&c, s * to_base).map_err(|e| CliError::Input(format!("{}: {e}", source.name)))?;
         eig.push(json!({ "speed": s, "eigenvalues": z.iter().map(|z| json!({ "re": z.re, "im": z.im })).collect::<Vec<_>>() }));
     }
-    let a = analyse(c).map_err(|e| CliError::Input(format!("{}: {e}", source.name)))?;
+    // Only the intervals are reported here: no eigenvalue cross-check.
+    let intervals = stable_intervals(&c).intervals;
     if let Some(path) = plot_file {
         let grid: Vec<f64> = (0..=200).map(|i| f64::from(i) * 0.05).collect();
-        plot::eigenvalues_only(path, &source.name, &c, &a, &grid, to_base, "m/s")?;
+        plot::eigenvalues_only(path, &source.name, &c, &intervals, &grid, to_base, "m/s")?;
     }
     let m = |a: [[f64; 2]; 2]| json!([a[0], a[1]]);
     let v = json!({
@@ -326,7 +336,7 @@ pub fn canonical(
         "eigenvalues": eig,
         "weave_speed": weave_speed(&c).map(|w| w / to_base),
         "capsize_speed": capsize_speed(&c).map(|w| w / to_base),
-        "stable_intervals": interval_json(&a, to_base),
+        "stable_intervals": interval_json(&intervals, to_base),
     });
     let mut s = serde_json::to_string_pretty(&v).expect("JSON of numbers serialises");
     s.push('\n');

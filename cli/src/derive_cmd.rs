@@ -26,16 +26,23 @@ pub fn run(variant: Option<&str>, format: Format) -> Result<(), CliError> {
     let mut s = series(&ctx, &model);
     let d = derive(&mut ctx, model)?;
     let elapsed = start.elapsed();
-    let named = named_forms(&mut ctx, &mut s, &d)?;
-    let radii = d.reduced.radii_only_in_momenta(&mut ctx, &d.model)?;
+
     for q in VOCABULARY {
         ctx.set_latex_name(q.symbol, q.latex);
     }
     let name = variant.map_or("basic", Variant::name);
     let out = match format {
         Format::Json => json_output(&ctx, &d, name),
-        Format::Text => text_output(&ctx, &d, &named.reduced, name, elapsed.as_secs_f64(), radii),
-        Format::Latex => latex_output(&ctx, &d, &named.reduced, name),
+        // The named forms and the radius check are for readers only.
+        Format::Text => {
+            let named = named_forms(&mut ctx, &mut s, &d)?;
+            let radii = d.reduced.radii_only_in_momenta(&mut ctx, &d.model)?;
+            text_output(&ctx, &d, &named.reduced, name, elapsed.as_secs_f64(), radii)
+        }
+        Format::Latex => {
+            let named = named_forms(&mut ctx, &mut s, &d)?;
+            latex_output(&ctx, &d, &named.reduced, name)
+        }
     };
     let mut stdout = std::io::stdout().lock();
     stdout.write_all(out.as_bytes())?;

@@ -6,7 +6,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::path::Path;
 use whipple_model::generated::Coefficients;
-use whipple_model::stability::{criteria, eigenvalues, Analysis, CRITERIA};
+use whipple_model::stability::{criteria, eigenvalues, Interval, CRITERIA};
 
 /// Draws into a white SVG canvas of `size` at `path` (only `.svg` names).
 fn with_svg(
@@ -84,7 +84,7 @@ fn eigen_panel(
     area: &Area,
     title: &str,
     c: &Coefficients,
-    a: &Analysis,
+    intervals: &[Interval],
     speeds: &[f64],
     factor: f64,
     unit: &str,
@@ -105,7 +105,7 @@ fn eigen_panel(
     let span = (ymax - ymin).max(1e-9);
     let (ymin, ymax) = (ymin - 0.05 * span, ymax + 0.05 * span);
     let mut chart = speed_chart(area, title, lo..hi, ymin..ymax, unit, "eigenvalue [1/s]")?;
-    for iv in &a.intervals {
+    for iv in intervals {
         let x0 = (iv.low / factor).max(lo);
         let x1 = iv.high.map_or(hi, |h| (h / factor).min(hi));
         if x0 < x1 {
@@ -148,14 +148,22 @@ pub fn stability(
     path: &Path,
     name: &str,
     c: &Coefficients,
-    a: &Analysis,
+    intervals: &[Interval],
     speeds: &[f64],
     factor: f64,
     unit: &str,
 ) -> Result<(), CliError> {
     with_svg(path, (900, 900), |root| {
         let (top, bottom) = root.split_vertically(450);
-        eigen_panel(&top, &format!("{name}: eigenvalues"), c, a, speeds, factor, unit)?;
+        eigen_panel(
+            &top,
+            &format!("{name}: eigenvalues"),
+            c,
+            intervals,
+            speeds,
+            factor,
+            unit,
+        )?;
         // Criteria, each scaled by its largest magnitude over the range.
         let values: Vec<[f64; 7]> = speeds.iter().map(|&s| criteria(c, s * factor)).collect();
         let (lo, hi) = (
@@ -198,12 +206,20 @@ pub fn eigenvalues_only(
     path: &Path,
     name: &str,
     c: &Coefficients,
-    a: &Analysis,
+    intervals: &[Interval],
     speeds: &[f64],
     factor: f64,
     unit: &str,
 ) -> Result<(), CliError> {
     with_svg(path, (900, 500), |root| {
-        eigen_panel(root, &format!("{name}: eigenvalues"), c, a, speeds, factor, unit)
+        eigen_panel(
+            root,
+            &format!("{name}: eigenvalues"),
+            c,
+            intervals,
+            speeds,
+            factor,
+            unit,
+        )
     })
 }

@@ -1,7 +1,8 @@
 //! The derivation, and everything built on it, must never read the formulas
 //! it is checked against. Only this tests crate may depend on
 //! `whipple-reference`, directly or through another crate (checked on the
-//! dependency graph `cargo metadata` reports), and no source file of any
+//! dependency graph `cargo metadata` reports for the platform the tests run
+//! on, which is what works offline on a fresh checkout), and no source file of any
 //! other package names the reference or includes one of its files
 //! (`include!`, `include_str!`, `include_bytes!`, `#[path]`).
 
@@ -13,7 +14,14 @@ const TESTS: &str = "whipple-tests";
 
 fn metadata() -> Value {
     let out = std::process::Command::new(env!("CARGO"))
-        .args(["metadata", "--format-version", "1", "--offline"])
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--offline",
+            "--filter-platform",
+            env!("WHIPPLE_TARGET"),
+        ])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .expect("cargo metadata runs");

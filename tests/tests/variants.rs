@@ -74,6 +74,48 @@ fn constant_gyrostat_momentum_gives_e_a_term_linear_in_speed() {
     assert!(ctx.equal_simplified(e1, want));
 }
 
+#[test]
+fn each_gyrostat_equals_extra_spin_inertia_of_its_wheel_at_each_speed() {
+    // Independent of the expected changes written above: a wheel of polar
+    // inertia C rolling at speed V carries the spin momentum C V / a, so
+    // the gyrostat's change must equal the basic model's own change when
+    // the wheel's polar inertia grows by H a / V. The two come from
+    // different code (a gyrostat term in the angular momentum against the
+    // wheel's spin kinetic energy), derived from scratch.
+    let mut ctx = Context::new();
+    let basic = ModelDefinition::basic(&mut ctx);
+    let base = derive(&mut ctx, basic).unwrap();
+    for (a, inertia, radius, momentum) in [
+        (Addition::FrontGyrostat, "C_f", "a_f", "H_gf"),
+        (Addition::RearGyrostat, "C_r", "a_r", "H_gr"),
+    ] {
+        let model = ModelDefinition::new(&mut ctx, Additions::NONE.with(a));
+        let var = derive(&mut ctx, model).unwrap();
+        let atom = ctx.symbol(inertia);
+        let heavier = ctx.parse(&format!("{inertia} + {momentum}*{radius}/V")).unwrap();
+        let b = [base.reduced.mass, base.reduced.damping, base.reduced.stiffness];
+        let v = [var.reduced.mass, var.reduced.damping, var.reduced.stiffness];
+        for (m, name) in ["M", "C", "K"].iter().enumerate() {
+            for i in 0..2 {
+                for j in 0..2 {
+                    let spun = ctx.subs1(b[m][i][j], atom, heavier).unwrap();
+                    let want = ctx.sub(spun, b[m][i][j]);
+                    let got = ctx.sub(v[m][i][j], b[m][i][j]);
+                    if !ctx.equal_simplified(got, want) {
+                        let (got, want) = (ctx.simplify(got), ctx.simplify(want));
+                        panic!(
+                            "{}: {name}[{i}][{j}] changed by {}, the extra spin by {}",
+                            a.name(),
+                            ctx.to_text(got),
+                            ctx.to_text(want)
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// The change each addition makes on its own, as in the tests above.
 fn change(a: Addition) -> [[&'static str; 4]; 3] {
     match a {

@@ -17,7 +17,7 @@ use whipple_explore::evaluate::{evaluate, Metric, Summary};
 use whipple_explore::file::parameter_file;
 use whipple_explore::heatmap::{self, Labels};
 use whipple_explore::map::{threads, Grid, Map, Options};
-use whipple_explore::optimize::{optimize, Objective, Speeds};
+use whipple_explore::optimize::{optimize, Objective, Speeds, MAX_PARAMETERS};
 use whipple_explore::sweep::{distinct, in_form_for, name_of, Bounds, Sweep};
 use whipple_model::number::compact;
 use whipple_model::params::ParameterSet;
@@ -340,6 +340,12 @@ fn summary(
 
 /// `whipple optimize`: the best design, printed as a parameter file.
 pub fn optimize_cmd(args: OptimizeArgs) -> Result<(), CliError> {
+    if args.vary.len() > MAX_PARAMETERS {
+        return Err(CliError::Input(format!(
+            "--vary given {} times: a search varies at most {MAX_PARAMETERS} parameters",
+            args.vary.len()
+        )));
+    }
     let ranges: Vec<&str> = args.vary.iter().map(String::as_str).collect();
     let (source, set, template) = load(&args.bicycle, &ranges)?;
     let units = template.units();

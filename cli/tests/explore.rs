@@ -129,6 +129,36 @@ fn parameter_names_and_ranges_are_checked() {
             optimize("primitive", &["--vary", "m_f=1:2"]),
             "no design with m_f in [1, 2] is stable at any speed (201 designs analysed)",
         ),
+        (
+            optimize(
+                "trail",
+                &[
+                    "--vary",
+                    "m_r=1:2",
+                    "--vary",
+                    "l_r=1:2",
+                    "--vary",
+                    "h_r=1:2",
+                    "--vary",
+                    "c_w=1:2",
+                    "--vary",
+                    "c_f=1:2",
+                    "--vary",
+                    "lambda=1:2",
+                    "--vary",
+                    "m_f=1:2",
+                    "--vary",
+                    "d=1:2",
+                    "--vary",
+                    "u=1:2",
+                    "--vary",
+                    "F_yp=1:2",
+                    "--vary",
+                    "F_zp=1:2",
+                ],
+            ),
+            "--vary given 11 times: a search varies at most 10 parameters",
+        ),
     ] {
         assert_eq!(fails(&args), format!("whipple: {expected}\n"), "{args:?}");
     }

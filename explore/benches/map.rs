@@ -3,7 +3,8 @@
 //! parts: the same designs converted and their coefficients computed with
 //! no analysis (so that the kernel's share is the difference), the
 //! conversion alone, and the heat map with its PNG encoding. Also a smaller
-//! map of a bicycle with a steer spring, whose kernel is dearer.
+//! map of a bicycle with a steer spring, whose kernel is dearer, and
+//! `optimize` over four parameters (basic, and with the additions).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use rayon::prelude::*;
@@ -11,7 +12,8 @@ use std::time::Duration;
 use whipple_explore::evaluate::Metric;
 use whipple_explore::heatmap::{self, Labels};
 use whipple_explore::map::{Grid, Map, Options};
-use whipple_explore::sweep::Sweep;
+use whipple_explore::optimize::{optimize, Objective, Speeds};
+use whipple_explore::sweep::{Bounds, Sweep};
 use whipple_model::presets::preset;
 use whipple_model::values::Template;
 
@@ -115,5 +117,43 @@ fn augmented(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, million, augmented);
+fn optimum(c: &mut Criterion) {
+    let speeds = Speeds {
+        width_limit: 50.0 * MPH,
+        min_width: MPH,
+    };
+    let mut group = c.benchmark_group("optimize over four parameters");
+    group.sample_size(10);
+    for (preset_name, specs) in [
+        (
+            "schwinn-varsity",
+            ["c_f=-2:4", "lambda=-10:30", "k_psi=-5000:5000", "m_f=1:20"],
+        ),
+        (
+            "negative-trail",
+            [
+                "k_psi=-20000:5000",
+                "c_psi=-3000:3000",
+                "H_gf=-1000:1000",
+                "lambda=-10:30",
+            ],
+        ),
+    ] {
+        let t = preset(preset_name).unwrap().set.template().unwrap();
+        let bounds: Vec<Bounds> = specs
+            .iter()
+            .map(|s| Bounds::parse("--vary", s, &t).unwrap())
+            .collect();
+        group.bench_function(preset_name, |b| {
+            b.iter(|| {
+                optimize(&t, &bounds, Objective::MinStableSpeed, speeds)
+                    .unwrap()
+                    .evaluated
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, million, augmented, optimum);
 criterion_main!(benches);

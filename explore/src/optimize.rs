@@ -1,8 +1,12 @@
 //! The best design within bounds: a deterministic, bounded search. A grid
 //! over the bounds (about [`GRID_BUDGET`] designs) finds the stable region
-//! wherever the grid resolves it; from its best few points a compass search
-//! (a step either way along each parameter, the step halved when no move
-//! improves) refines to a tolerance. Every design is analysed exactly.
+//! wherever the grid resolves it. From its [`BEAM`] best points a zoom
+//! refines: each level looks at a finer grid around every point kept (all
+//! combinations of moves along the parameters, so that it follows a ridge
+//! no single parameter can, such as the edge where a band is just the
+//! minimum width), pools them with the points kept, and keeps the best
+//! [`BEAM`], until the steps are below a tolerance. Every design is
+//! analysed exactly.
 
 use crate::evaluate::{analyse_values, evaluate, Summary};
 use crate::sweep::Bounds;
@@ -11,15 +15,24 @@ use whipple_model::hurwitz::Hurwitz;
 use whipple_model::values::{FormValues, Template};
 
 /// About how many designs the first stage's grid has.
-pub const GRID_BUDGET: usize = 20_000;
+pub const GRID_BUDGET: usize = 100_000;
+/// Most parameters one search varies (the grid has at least three values
+/// along each, and each level of the zoom looks along every pair).
+pub const MAX_PARAMETERS: usize = 10;
+/// How many points the zoom keeps.
+pub const BEAM: usize = 16;
 /// Most values along one parameter of the grid.
 const MAX_GRID_STEPS: usize = 201;
-/// How many of the grid's best points the compass search starts from.
-const STARTS: usize = 4;
-/// The compass search stops when every step is below this fraction of its range.
+/// The zoom stops when every step is below this fraction of its range.
 const TOLERANCE: f64 = 1e-9;
-/// Most moves and halvings of one compass search.
-const MAX_ITERATIONS: usize = 400;
+/// Above this fraction of its range a step is coarse: the zoom then looks
+/// at five values either side of a point (where their combinations are
+/// affordable), not three.
+const COARSE: f64 = 1e-2;
+/// Most combinations of moves one point of a level may have.
+const MAX_NEIGHBOURS: usize = 624;
+/// Most levels of the zoom.
+const MAX_LEVELS: usize = 200;
 
 /// What to optimise.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -93,6 +106,10 @@ pub fn optimize(
         objective,
         speeds,
     };
+    assert!(
+        bounds.len() <= MAX_PARAMETERS,
+        "at most {MAX_PARAMETERS} parameters: the caller checks"
+    );
     let d = bounds.len().max(1) as f64;
     let n = ((GRID_BUDGET as f64).powf(1.0 / d).floor() as usize).clamp(3, MAX_GRID_STEPS);
     let total = n.pow(bounds.len() as u32);
@@ -102,18 +119,15 @@ pub fn optimize(
         .collect();
     let mut ranked: Vec<(f64, usize)> = grid.into_iter().filter(|(s, _)| s.is_finite()).collect();
     ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    let steps: Vec<f64> = bounds.iter().map(|b| (b.high - b.low) / (n - 1) as f64).collect();
-    let refined: Vec<(f64, Vec<f64>, usize)> = ranked
+    let beam: Vec<Point> = ranked
         .iter()
-        .take(STARTS)
-        .collect::<Vec<_>>()
-        .into_par_iter()
-        .map(|&(score, k)| search.compass(search.grid_point(k, n), score, steps.clone()))
+        .take(BEAM)
+        .map(|&(score, k)| (score, search.grid_point(k, n)))
         .collect();
-    let evaluated = total + refined.iter().map(|r| r.2).sum::<usize>();
-    // The best, the first of equals (the grid's order): deterministic.
-    let best = refined.into_iter().reduce(|a, b| if b.0 < a.0 { b } else { a });
-    let Some((_, point, _)) = best else {
+    let steps: Vec<f64> = bounds.iter().map(|b| (b.high - b.low) / (n - 1) as f64).collect();
+    let (best, zoomed) = search.zoom(beam, steps);
+    let evaluated = total + zoomed;
+    let Some((_, point)) = best else {
         return Err(evaluated);
     };
     let values = search.values(&point);
@@ -164,42 +178,111 @@ impl Search<'_> {
             .collect()
     }
 
-    /// Compass search from `point` (of `score`) with initial `steps`:
-    /// the best point, its score, and how many designs it analysed.
-    fn compass(&self, mut point: Vec<f64>, mut score: f64, mut steps: Vec<f64>) -> (f64, Vec<f64>, usize) {
+    /// The zoom from the points of `beam`, a grid of `steps` apart: the
+    /// best point and its score (the first of equals, in the grid's order:
+    /// deterministic), and how many designs it analysed. Each level moves
+    /// by whole units; the unit starts at half the grid's step, is kept
+    /// while the best point improves (so that the search can travel) and
+    /// halves when it does not.
+    fn zoom(&self, mut beam: Vec<Point>, steps: Vec<f64>) -> (Option<Point>, usize) {
+        let d = self.bounds.len();
+        let (fine, coarse) = (neighbours(d, 1), neighbours(d, 2));
+        let mut units: Vec<f64> = steps.iter().map(|s| s / 2.0).collect();
         let mut evaluated = 0;
-        for _ in 0..MAX_ITERATIONS {
-            if steps
-                .iter()
-                .zip(self.bounds)
-                .all(|(s, b)| *s < TOLERANCE * (b.high - b.low))
-            {
+        for _ in 0..MAX_LEVELS {
+            let above = |limit: f64| {
+                units
+                    .iter()
+                    .zip(self.bounds)
+                    .any(|(s, b)| *s > limit * (b.high - b.low))
+            };
+            let Some(best) = beam.first().map(|p| p.0) else {
+                break;
+            };
+            if !above(TOLERANCE) {
                 break;
             }
-            let mut best: Option<(f64, Vec<f64>)> = None;
-            for (k, b) in self.bounds.iter().enumerate() {
-                for sign in [-1.0, 1.0] {
-                    let x = (point[k] + sign * steps[k]).clamp(b.low, b.high);
-                    if x == point[k] {
-                        continue;
-                    }
-                    let mut candidate = point.clone();
-                    candidate[k] = x;
-                    let s = self.score(&candidate);
-                    evaluated += 1;
-                    if s < best.as_ref().map_or(score, |b| b.0) {
-                        best = Some((s, candidate));
-                    }
-                }
-            }
-            match best {
-                Some((s, p)) => {
-                    score = s;
-                    point = p;
-                }
-                None => steps.iter_mut().for_each(|s| *s *= 0.5),
+            let moves = match &coarse {
+                Some(coarse) if above(COARSE) => coarse,
+                _ => fine
+                    .as_ref()
+                    .expect("a unit either way along each parameter and pair is always affordable"),
+            };
+            let candidates: Vec<Vec<f64>> = beam
+                .iter()
+                .flat_map(|(_, p)| moves.iter().map(|m| self.moved(p, m, &units)))
+                .filter(|c| !beam.iter().any(|(_, p)| p == c))
+                .collect();
+            evaluated += candidates.len();
+            let scored: Vec<Point> = candidates.into_par_iter().map(|c| (self.score(&c), c)).collect();
+            let mut pool: Vec<Point> = beam
+                .into_iter()
+                .chain(scored)
+                .filter(|c| c.0.is_finite())
+                .collect();
+            pool.sort_by(|a, b| a.0.total_cmp(&b.0));
+            pool.dedup_by(|a, b| a.1 == b.1);
+            pool.truncate(BEAM);
+            beam = pool;
+            if beam[0].0 >= best {
+                units.iter_mut().for_each(|s| *s *= 0.5);
             }
         }
-        (score, point, evaluated)
+        (beam.into_iter().next(), evaluated)
     }
+
+    /// `point` moved by `offsets` steps, within the bounds.
+    fn moved(&self, point: &[f64], offsets: &[i8], steps: &[f64]) -> Vec<f64> {
+        self.bounds
+            .iter()
+            .zip(point.iter().zip(offsets.iter().zip(steps)))
+            .map(|(b, (&x, (&o, &s)))| (x + f64::from(o) * s).clamp(b.low, b.high))
+            .collect()
+    }
+}
+
+/// A point of the search and its score.
+type Point = (f64, Vec<f64>);
+
+/// The moves of one zoom level among `d` parameters, up to `reach` steps
+/// either way: every combination when there are at most
+/// [`MAX_NEIGHBOURS`] of them; otherwise, for one step, each parameter
+/// alone and each pair together; otherwise none (`None`).
+fn neighbours(d: usize, reach: i8) -> Option<Vec<Vec<i8>>> {
+    let per = 2 * reach as usize + 1;
+    if per.checked_pow(d as u32).is_some_and(|n| n - 1 <= MAX_NEIGHBOURS) {
+        let all = (0..per.pow(d as u32))
+            .map(|mut k| {
+                (0..d)
+                    .map(|_| {
+                        let o = (k % per) as i8 - reach;
+                        k /= per;
+                        o
+                    })
+                    .collect::<Vec<i8>>()
+            })
+            .filter(|m| m.iter().any(|&o| o != 0))
+            .collect();
+        return Some(all);
+    }
+    if reach != 1 {
+        return None;
+    }
+    let mut moves = Vec::with_capacity(2 * d * d);
+    for k in 0..d {
+        for a in [-1, 1] {
+            let mut m = vec![0; d];
+            m[k] = a;
+            moves.push(m);
+        }
+        for l in k + 1..d {
+            for (a, b) in [(-1, -1), (-1, 1), (1, -1), (1, 1)] {
+                let mut m = vec![0; d];
+                m[k] = a;
+                m[l] = b;
+                moves.push(m);
+            }
+        }
+    }
+    Some(moves)
 }

@@ -235,9 +235,9 @@ fn the_optimum_is_deterministic_and_its_parameter_file_reproduces_it() {
     let b = bounds(&t, &["c_f=0:3", "lambda=5:30", "d=0:4", "Cf_over_af=30:80"]);
     let best = optimize(&t, &b, Objective::MinStableSpeed, SPEEDS).unwrap();
     assert_eq!(best, optimize(&t, &b, Objective::MinStableSpeed, SPEEDS).unwrap());
-    // The grid (10^4 designs for four parameters) and the compass searches.
+    // The grid (17^4 designs for four parameters) and the zoom.
     assert!(
-        best.evaluated > 10_000 && best.evaluated < 2 * GRID_BUDGET,
+        best.evaluated > 17usize.pow(4) && best.evaluated < 5 * GRID_BUDGET,
         "{}",
         best.evaluated
     );
@@ -261,6 +261,62 @@ fn the_optimum_is_deterministic_and_its_parameter_file_reproduces_it() {
         SPEEDS,
     );
     assert_eq!(tried.unwrap_err(), 201);
+}
+
+/// The objective by brute force: the lowest speed of the first stable
+/// band at least `SPEEDS.min_width` wide, over a dense grid of `n` values
+/// per parameter.
+fn dense_grid_best(t: &Template, b: &[Bounds], n: usize) -> f64 {
+    let total = n.pow(b.len() as u32);
+    (0..total)
+        .map(|mut k| {
+            let mut v = *t.base();
+            for bound in b {
+                let x = bound.low + (bound.high - bound.low) * (k % n) as f64 / (n - 1) as f64;
+                k /= n;
+                v.set(bound.field, x);
+            }
+            let Ok(design) = t.design(&v) else {
+                return f64::INFINITY;
+            };
+            let Ok(model) = design.speed_model() else {
+                return f64::INFINITY;
+            };
+            analyse(&model)
+                .intervals
+                .iter()
+                .find(|iv| iv.high.is_none_or(|high| high - iv.low >= SPEEDS.min_width))
+                .map_or(f64::INFINITY, |iv| iv.low)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The search is no worse than a dense grid of many more designs over the
+/// same bounds, where the best lies on the edge at which the band is just
+/// the minimum width (a ridge along no single parameter).
+#[test]
+fn the_search_is_no_worse_than_a_dense_grid() {
+    let (_, t) = schwinn();
+    for (specs, n) in [
+        (&["c_f=-2:4", "lambda=-10:30"][..], 501),
+        (
+            &["c_f=-2:4", "lambda=-10:30", "k_psi=-5000:5000", "m_f=1:20"][..],
+            25,
+        ),
+    ] {
+        let b = bounds(&t, specs);
+        let best = optimize(&t, &b, Objective::MinStableSpeed, SPEEDS).unwrap();
+        let found = best.summary.lowest.unwrap();
+        let dense = dense_grid_best(&t, &b, n);
+        assert!(
+            found <= dense,
+            "{specs:?}: the search found {} mph in {} designs, a grid of {n}^{} finds {} mph",
+            found / MPH,
+            best.evaluated,
+            b.len(),
+            dense / MPH
+        );
+    }
 }
 
 #[test]

@@ -8,6 +8,8 @@
 //! far; half of them also with a steer spring, a steer damper and both
 //! gyrostats (the augmented module, whose criteria are polynomials in V
 //! with every power). `WHIPPLE_PROPTEST_SEED` picks another population.
+//! The same populations check the fast eigenvalues (closed-form quartic,
+//! and tracked along a sweep) against nalgebra's unpolished Schur values.
 
 use whipple_model::benchmark::Benchmark;
 use whipple_model::design::{Augmentation, Design};
@@ -261,4 +263,66 @@ fn benchmark_weave_and_capsize() {
     assert!((weave - 4.292382536341).abs() <= 1e-9 * weave, "{weave}");
     assert!((capsize - 6.024262015388).abs() <= 1e-9 * capsize, "{capsize}");
     assert_eq!(h.crossings.len(), 2);
+}
+
+/// The fast eigenvalues of random designs against nalgebra's Schur values
+/// of the state matrix: matched one to one, each within 1e-12 of the
+/// largest eigenvalue's modulus, times the eigenvalue's conditioning where
+/// two roots nearly coincide (the modulus over the distance to the nearest
+/// other root: a pair 0.009 apart among roots of modulus 7 is only that
+/// well determined by either method). The Schur values are unpolished, so
+/// the reference shares nothing with the fast paths but the matrices.
+fn eigenvalue_population(augmented: bool, n: usize) {
+    let mut rng = Rng(seed() ^ 0x5eed ^ u64::from(augmented));
+    let speeds: Vec<f64> = (0..50).map(|i| 10.0 * f64::from(i) / 49.0).collect();
+    let (mut worst, mut beyond_flat, mut compared) = (0.0f64, 0, 0);
+    let mut designs = 0;
+    while designs < n {
+        let Some(d) = random_design(&mut rng, augmented) else {
+            continue;
+        };
+        designs += 1;
+        let m = d.speed_model().unwrap();
+        let sweep = m.eigenvalue_sweep(&speeds).unwrap();
+        for (&v, tracked) in speeds.iter().zip(&sweep) {
+            let reference = raw_eigenvalues(&m, v);
+            let scale = reference.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            for got in [m.eigenvalues(v).unwrap(), *tracked] {
+                let mut unmatched = reference.clone();
+                for z in got {
+                    let (i, err) = unmatched
+                        .iter()
+                        .enumerate()
+                        .map(|(i, r)| (i, (z - r).norm() / scale))
+                        .min_by(|a, b| a.1.total_cmp(&b.1))
+                        .unwrap();
+                    let r = unmatched.swap_remove(i);
+                    let gap = reference
+                        .iter()
+                        .map(|o| (o - r).norm())
+                        .filter(|&g| g > 0.0)
+                        .fold(f64::INFINITY, f64::min);
+                    let conditioning = (scale / gap).max(1.0);
+                    compared += 1;
+                    beyond_flat += usize::from(err > 1e-12);
+                    worst = worst.max(err / conditioning);
+                    assert!(
+                        err <= 1e-12 * conditioning,
+                        "{d:?} at {v}: {got:?} vs {reference:?}"
+                    );
+                }
+            }
+        }
+    }
+    println!(
+        "{n} designs x {} speeds: worst relative difference {worst:.1e} (over conditioning); \
+         {beyond_flat} of {compared} beyond a flat 1e-12, all at nearly coinciding roots",
+        speeds.len()
+    );
+}
+
+#[test]
+fn fast_eigenvalues_of_random_designs_agree_with_nalgebra() {
+    eigenvalue_population(false, 2000);
+    eigenvalue_population(true, 2000);
 }

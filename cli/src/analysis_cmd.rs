@@ -390,7 +390,7 @@ pub fn stability(
             factor,
             units.table_speed(),
         )?;
-        plot::save(path, &svg)?;
+        plot::save(path, &svg, "stability")?;
     }
     let report = Stability {
         source,
@@ -630,7 +630,7 @@ pub fn canonical(
         check_speeds(&model, "--plot", &grid, to_base, "m/s")?;
         let data = eigen_series(source, "--plot", &grid, to_base, "m/s")?;
         let svg = plot::eigenvalues_only(&source.name, &h.intervals, &data, to_base, "m/s")?;
-        plot::save(path, &svg)?;
+        plot::save(path, &svg, "canonical")?;
     }
     let warnings = source.warnings(&h.intervals);
     source.report(&warnings);

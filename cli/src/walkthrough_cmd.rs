@@ -1,9 +1,8 @@
 //! `whipple walkthrough`: the teaching walkthrough of the derivation, as
 //! HTML, Markdown or LaTeX.
 
-use crate::CliError;
+use crate::{output, CliError};
 use clap::{Args, ValueEnum};
-use std::io::Write;
 use std::path::PathBuf;
 use whipple_derivation::bicycle::model::Additions;
 use whipple_walkthrough::files::{stem, write_rendered};
@@ -57,17 +56,17 @@ pub fn run(args: WalkthroughArgs) -> Result<(), CliError> {
     match &args.output {
         Some(path) => {
             let rendered = w.render(format, &stem(path));
-            let written = write_rendered(path, &rendered).map_err(|e| CliError::Input(format!("-o: {e}")))?;
+            let written = write_rendered(path, &rendered).map_err(|e| CliError::Input(e.to_string()))?;
             for p in written {
-                eprintln!("wrote {}", p.display());
+                output::diagnostic(&format!("wrote {}", p.display()));
             }
         }
         None => {
             let rendered = w.render(format, "walkthrough");
             if !rendered.companions.is_empty() {
-                eprintln!("note: the figures are separate SVG files, written only with -o FILE");
+                output::diagnostic("note: the figures are separate SVG files, written only with -o FILE");
             }
-            std::io::stdout().lock().write_all(rendered.main.as_bytes())?;
+            output::print(&rendered.main)?;
         }
     }
     Ok(())

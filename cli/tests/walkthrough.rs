@@ -57,6 +57,17 @@ fn a_users_file_is_never_overwritten() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("not written by whipple walkthrough"), "{err}");
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "my notes");
+    // Markdown has its figures beside it: none is written when the
+    // document itself is refused.
+    let md = dir.join("notes.md");
+    std::fs::write(&md, "my notes").unwrap();
+    let out = whipple(&["walkthrough", "--format", "md", "-o", md.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 2, "only the two user files: {names:?}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

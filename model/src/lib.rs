@@ -38,6 +38,7 @@ pub mod finite;
 pub mod form;
 pub mod hurwitz;
 pub mod number;
+pub mod output;
 pub mod params;
 pub mod plausibility;
 pub mod presets;

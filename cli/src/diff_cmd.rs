@@ -96,6 +96,10 @@ fn all(dir: Option<&Path>, format: DiffFormat) -> Result<u8, CliError> {
             return Ok(BAD_FILE);
         }
     };
+    if files.is_empty() {
+        output::diagnostic(&format!("--all: {} has no .toml files to compare", dir.display()));
+        return Ok(BAD_FILE);
+    }
     files.sort();
     let mut code = AGREES;
     let mut summaries = Vec::new();

@@ -127,5 +127,40 @@ fn bad_files_exit_2_with_a_position() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stdout).contains("carvallo-1901.toml  agrees"));
     assert!(String::from_utf8_lossy(&out.stderr).contains("bad.toml:"));
+    // A file cut short between tables is valid TOML that compares nothing.
+    let cut = dir.join("cut.toml");
+    let end = text.find("[[equation]]").unwrap();
+    std::fs::write(&cut, &text[..end]).unwrap();
+    let out = whipple(&["diff", &cut.display().to_string()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("nothing to compare: the file has no [[equation]]"),
+        "{err}"
+    );
+    // A table with absurdly many entries is refused before anything is compared.
+    let many: String = (0..2001).map(|k| format!("d{k} = \"w\"\n")).collect();
+    let long = dir.join("long.toml");
+    let with = text.replacen(
+        "[coefficients]\n",
+        &format!("[definitions]\n{many}\n[coefficients]\n"),
+        1,
+    );
+    assert_ne!(with, text);
+    std::fs::write(&long, with).unwrap();
+    let out = whipple(&["diff", &long.display().to_string()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("[definitions] has 2"), "{err}");
+    assert!(
+        err.contains("entries: a model file has at most 2000 per table"),
+        "{err}"
+    );
+    // --all over a folder without models is an error, not silence.
+    let empty = dir.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let out = whipple(&["diff", "--all", "--dir", &empty.display().to_string()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("has no .toml files to compare"));
     let _ = std::fs::remove_dir_all(&dir);
 }

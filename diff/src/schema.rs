@@ -244,6 +244,10 @@ pub struct PublishedModel {
     pub quantities: Vec<Quantity>,
 }
 
+/// Most entries of one table (`[definitions]`, `[coefficients]`, ...): a
+/// model has tens, and each definition is substituted into the others.
+pub const MAX_ENTRIES: usize = 2000;
+
 struct Reader<'a> {
     file: &'a SourceFile,
 }
@@ -279,8 +283,19 @@ impl Reader<'_> {
     }
 
     fn table<'t>(&self, item: &'t Item, what: &str) -> Result<&'t dyn TableLike, DiffError> {
-        item.as_table_like()
-            .ok_or_else(|| self.err(self.item_at(item), format!("{what} must be a table")))
+        let t = item
+            .as_table_like()
+            .ok_or_else(|| self.err(self.item_at(item), format!("{what} must be a table")))?;
+        if t.len() > MAX_ENTRIES {
+            return Err(self.err(
+                self.item_at(item),
+                format!(
+                    "{what} has {} entries: a model file has at most {MAX_ENTRIES} per table",
+                    t.len()
+                ),
+            ));
+        }
+        Ok(t)
     }
 
     fn check_keys(&self, t: &dyn TableLike, allowed: &[&str], what: &str) -> Result<(), DiffError> {
@@ -773,6 +788,12 @@ impl PublishedModel {
                 .collect::<Result<_, _>>()?,
             file: file.clone(),
         };
+        if model.equations.is_empty() && model.quantities.is_empty() {
+            return Err(r.err(
+                file.text.len(),
+                "nothing to compare: the file has no [[equation]] and no [[quantity]] (is it cut short?)",
+            ));
+        }
         Ok(model)
     }
 }

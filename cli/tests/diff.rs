@@ -156,6 +156,26 @@ fn bad_files_exit_2_with_a_position() {
         err.contains("entries: a model file has at most 2000 per table"),
         "{err}"
     );
+    // An expression whose expansion could not finish is refused, by position.
+    let meijaard = std::fs::read_to_string(published("meijaard-2007.toml")).unwrap();
+    let huge = dir.join("huge.toml");
+    let identity = "((mR + mB)/(mH + mF) + (mH + mF)/(mR + mB))^12";
+    std::fs::write(
+        &huge,
+        meijaard.replace(
+            "K0_dd = \"-S_A*sin(lam)\"",
+            &format!("K0_dd = \"-S_A*sin(lam)*{identity}\""),
+        ),
+    )
+    .unwrap();
+    let out = whipple(&["diff", &huge.display().to_string()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    let line = meijaard.lines().position(|l| l.starts_with("K0_dd = ")).unwrap() + 1;
+    assert!(
+        err.contains(&format!("huge.toml:{line}:9: too large to compare")),
+        "{err}"
+    );
     // --all over a folder without models is an error, not silence.
     let empty = dir.join("empty");
     std::fs::create_dir_all(&empty).unwrap();

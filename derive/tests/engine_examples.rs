@@ -246,3 +246,22 @@ fn identifiers_and_top_level_terms_carry_positions() {
     assert_eq!(top_level_terms("-a^-2 - b").unwrap(), [0..5, 6..9]);
     assert!(identifiers("a $ b").is_err());
 }
+
+#[test]
+fn expanded_size_bounds_share_common_denominators() {
+    let mut ctx = Context::new();
+    let mut terms = |text: &str| {
+        let e = ctx.parse(text).unwrap();
+        ctx.expanded_size_bound(e, &|_| None).terms()
+    };
+    // a + b over w: two terms above, one below.
+    assert_eq!(terms("a/w + b/w"), 3.0);
+    // (a + b)^2 has three terms; the bound counts the four products.
+    assert_eq!(terms("(a + b)^2"), 5.0);
+    // Different denominators multiply: (a y + b x)/(x y).
+    assert_eq!(terms("a/x + b/y"), 3.0);
+    // The highest power of a shared factor: (a (x + y) + b)/(x + y)^2.
+    assert_eq!(terms("a/(x + y) + b/(x + y)^2"), 3.0 + 4.0);
+    // An identity raised to the 16th: far too large to expand.
+    assert!(terms("((a + b)/(c + d) + (c + d)/(a + b))^16") > 1e9);
+}

@@ -12,7 +12,7 @@ use crate::location::Text;
 use crate::schema::{Entry, PublishedModel, Side};
 use rustc_hash::FxHashMap;
 use std::collections::BTreeMap;
-use whipple_derivation::engine::{identifiers, top_level_terms, Context, ExprId, Name, View};
+use whipple_derivation::engine::{identifiers, top_level_terms, Context, ExprId, Name, SizeBound, View};
 
 /// What a symbol of the published notation is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -201,7 +201,9 @@ impl Notation {
                 ));
             }
         }
-        d.ctx.parse(src).map_err(|e| parse_error(m, text, &e))
+        let e = d.ctx.parse(src).map_err(|e| parse_error(m, text, &e))?;
+        bounded(m, text, d.ctx.expanded_size_bound(e, &|_| None).terms())?;
+        Ok(e)
     }
 
     /// Parses `text` in their notation; every identifier must be declared
@@ -236,7 +238,21 @@ impl Notation {
                 ),
             ));
         }
-        self.tc.parse(src).map_err(|e| parse_error(m, text, &e))
+        let e = self.tc.parse(src).map_err(|e| parse_error(m, text, &e))?;
+        bounded(m, text, self.size_of(e).terms())?;
+        Ok(e)
+    }
+
+    /// The bound on the size of `e` (their notation) expanded, with every
+    /// definition it uses expanded too.
+    fn size_of(&self, e: ExprId) -> SizeBound {
+        self.tc.expanded_size_bound(e, &|a| {
+            let View::Sym(s) = self.tc.view(a) else {
+                return None;
+            };
+            let theirs = self.symbols.get(self.tc.symbol_name(s))?.theirs?;
+            Some(self.size_of(theirs))
+        })
     }
 
     /// Takes one of Hand's symbols into their notation as itself.
@@ -625,4 +641,25 @@ fn culprit(text: &Text, ctx: &Context, err: &DimError) -> Option<usize> {
         }
     }
     terms.first().map(|r| r.start)
+}
+
+/// Most terms an expression may have once expanded over a common
+/// denominator (by [`Context::expanded_size_bound`]): the shipped models'
+/// largest is under a thousand, one of 2.5e6 takes 0.6 s to compare, one of
+/// 4e8 four seconds, and beyond the comparison would not finish.
+pub const MAX_EXPANDED_TERMS: f64 = 1e7;
+
+/// An error at `text` when an expression of `terms` expanded terms is too
+/// large to compare.
+fn bounded(m: &PublishedModel, text: &Text, terms: f64) -> Result<(), DiffError> {
+    if terms <= MAX_EXPANDED_TERMS {
+        return Ok(());
+    }
+    Err(m.file.error(
+        text.span.start,
+        format!(
+            "too large to compare: expanded over a common denominator (definitions included) it could have \
+             {terms:.1e} terms, and at most {MAX_EXPANDED_TERMS:.0e} are compared"
+        ),
+    ))
 }

@@ -28,7 +28,7 @@ mod trig;
 
 pub use arena::{Context, CoordId, ExprId, Factors, Func, Name, SymbolId, View};
 pub use error::EngineError;
-pub use ops::Monomial;
+pub use ops::{Monomial, SizeBound};
 pub use parse::{identifiers, top_level_terms, ParseError};
 pub use print::{DisplayLine, Layout, Mark};
 pub use rational::Rational;

@@ -426,6 +426,109 @@ impl Context {
         out
     }
 
+    /// An upper bound on the number of terms of `e`'s numerator expanded
+    /// over its least common denominator, and that denominator's factors
+    /// (base, exponent, the base's own bound). Sums share their terms'
+    /// denominator factors (the highest power of each), products multiply,
+    /// an integer power `k` raises to `k` (a negative one swaps numerator
+    /// and denominator); functions and fractional powers stay atoms. `atom`
+    /// gives the bound of a symbol that stands for an expression (`None`:
+    /// one term). Saturates at infinity: for refusing, before any
+    /// expansion, what would not finish.
+    pub fn expanded_size_bound(&self, e: ExprId, atom: &dyn Fn(ExprId) -> Option<SizeBound>) -> SizeBound {
+        let mut memo: FxHashMap<ExprId, SizeBound> = FxHashMap::default();
+        self.size_bound_memo(e, atom, &mut memo)
+    }
+
+    fn size_bound_memo(
+        &self,
+        e: ExprId,
+        atom: &dyn Fn(ExprId) -> Option<SizeBound>,
+        memo: &mut FxHashMap<ExprId, SizeBound>,
+    ) -> SizeBound {
+        if let Some(b) = memo.get(&e) {
+            return b.clone();
+        }
+        let b = match self.view(e) {
+            View::Num(_) | View::Coord(..) | View::Fun(..) => SizeBound::ONE,
+            View::Sym(_) => atom(e).unwrap_or(SizeBound::ONE),
+            View::Add(terms) => {
+                let parts: Vec<SizeBound> = terms
+                    .iter()
+                    .map(|&t| self.size_bound_memo(t, atom, memo))
+                    .collect();
+                let mut lcd: Vec<(ExprId, f64, f64)> = Vec::new();
+                for p in &parts {
+                    for &(base, k, size) in &p.denominator {
+                        match lcd.iter_mut().find(|f| f.0 == base) {
+                            Some(f) => f.1 = f.1.max(k),
+                            None => lcd.push((base, k, size)),
+                        }
+                    }
+                }
+                let numerator = parts
+                    .iter()
+                    .map(|p| {
+                        let missing: f64 = lcd
+                            .iter()
+                            .map(|&(base, k, size)| {
+                                let have = p.denominator.iter().find(|f| f.0 == base).map_or(0.0, |f| f.1);
+                                size.powf(k - have)
+                            })
+                            .product();
+                        p.numerator * missing
+                    })
+                    .sum();
+                SizeBound {
+                    numerator,
+                    denominator: lcd,
+                }
+            }
+            View::Mul(factors) => {
+                let mut out = SizeBound::ONE;
+                for &f in factors {
+                    let p = self.size_bound_memo(f, atom, memo);
+                    out.numerator *= p.numerator;
+                    for (base, k, size) in p.denominator {
+                        match out.denominator.iter_mut().find(|f| f.0 == base) {
+                            Some(f) => f.1 += k,
+                            None => out.denominator.push((base, k, size)),
+                        }
+                    }
+                }
+                out
+            }
+            View::Pow(base, r) => {
+                let k = r.to_f64().abs().floor().min(1e6);
+                let p = self.size_bound_memo(base, atom, memo);
+                if r.is_negative() {
+                    // 1/base^k: its numerator is base's denominator raised,
+                    // its denominator base's numerator (base itself, raised).
+                    let numerator = p
+                        .denominator
+                        .iter()
+                        .map(|&(_, j, size)| size.powf(j * k))
+                        .product();
+                    SizeBound {
+                        numerator,
+                        denominator: vec![(base, k, p.numerator)],
+                    }
+                } else {
+                    SizeBound {
+                        numerator: p.numerator.powf(k),
+                        denominator: p
+                            .denominator
+                            .into_iter()
+                            .map(|(b, j, size)| (b, j * k, size))
+                            .collect(),
+                    }
+                }
+            }
+        };
+        memo.insert(e, b.clone());
+        b
+    }
+
     /// Number of distinct nodes reachable from `roots` (the DAG size).
     pub fn dag_size(&self, roots: &[ExprId]) -> usize {
         let mut seen = rustc_hash::FxHashSet::default();
@@ -436,5 +539,34 @@ impl Context {
             }
         }
         seen.len()
+    }
+}
+
+/// A bound on an expression's size once expanded over its least common
+/// denominator ([`Context::expanded_size_bound`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SizeBound {
+    /// At most this many terms in the numerator.
+    pub numerator: f64,
+    /// The denominator's factors: (base, exponent, at most this many terms
+    /// in the base).
+    pub denominator: Vec<(ExprId, f64, f64)>,
+}
+
+impl SizeBound {
+    /// One term, no denominator.
+    pub const ONE: SizeBound = SizeBound {
+        numerator: 1.0,
+        denominator: Vec::new(),
+    };
+
+    /// At most this many terms in all, numerator and denominator expanded.
+    pub fn terms(&self) -> f64 {
+        self.numerator
+            + self
+                .denominator
+                .iter()
+                .map(|&(_, k, size)| size.powf(k))
+                .product::<f64>()
     }
 }

@@ -394,11 +394,33 @@ pub fn optimize_cmd(args: OptimizeArgs) -> Result<(), CliError> {
         .iter()
         .map(|b| format!("{} in [{}, {}]", b.field.name(), compact(b.low), compact(b.high)))
         .collect();
-    let best = found.map_err(|n| {
-        CliError::Input(format!(
-            "no design with {} is stable at any speed ({n} designs analysed)",
-            ranges.join(", ")
-        ))
+    let best = found.map_err(|why| {
+        let ranges = ranges.join(", ");
+        let n = why.evaluated;
+        let unit = units.table_speed();
+        CliError::Input(match (why.stable, why.first_blank) {
+            (0, Some(blank)) if why.blank == n => {
+                format!("no design with {ranges} can be analysed (the first: {blank}; {n} designs analysed)")
+            }
+            (0, Some(blank)) => format!(
+                "no design with {ranges} is stable at any speed ({n} designs analysed; {} of the grid's \
+                 could not be analysed, the first because {blank})",
+                why.blank
+            ),
+            (0, None) => format!("no design with {ranges} is stable at any speed ({n} designs analysed)"),
+            (stable, _) => match objective {
+                Objective::MinStableSpeed => format!(
+                    "{stable} designs with {ranges} are stable at some speed, but none over a band at least \
+                     {} {unit} wide (--min-width; {n} designs analysed)",
+                    compact(min_width)
+                ),
+                Objective::MaxStableWidth => format!(
+                    "{stable} designs with {ranges} are stable at some speed, but none below {} {unit} \
+                     (--max-speed; {n} designs analysed)",
+                    compact(limit / units.table_speed_factor())
+                ),
+            },
+        })
     })?;
     let base = evaluate(&template, template.base(), limit).ok();
     let comments = vec![

@@ -144,6 +144,24 @@ fn parameter_names_and_ranges_are_checked() {
             "no design with m_f in [1, 2] is stable at any speed (201 designs analysed)",
         ),
         (
+            optimize("trail", &["--vary", "m_f=-2:-1"]),
+            "no design with m_f in [-2, -1] can be analysed (the first: field m_f: a mass must not be negative, \
+             got -2; 201 designs analysed)",
+        ),
+        (
+            optimize("schwinn-varsity", &["--vary", "c_f=1:2", "--min-width", "100"]),
+            "201 designs with c_f in [1, 2] are stable at some speed, but none over a band at least 100 mph wide \
+             (--min-width; 201 designs analysed)",
+        ),
+        (
+            vec![
+                "optimize", "--preset", "trail", "--objective", "max-stable-width", "--vary", "c_f=1:2",
+                "--max-speed", "1e-9",
+            ],
+            "201 designs with c_f in [1, 2] are stable at some speed, but none below 1e-9 mph \
+             (--max-speed; 201 designs analysed)",
+        ),
+        (
             optimize(
                 "trail",
                 &[

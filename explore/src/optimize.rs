@@ -8,7 +8,7 @@
 //! [`BEAM`], until the steps are below a tolerance. Every design is
 //! analysed exactly.
 
-use crate::evaluate::{analyse_values, evaluate, Summary};
+use crate::evaluate::{analyse_values, evaluate, Blank, Summary};
 use crate::sweep::Bounds;
 use rayon::prelude::*;
 use whipple_model::hurwitz::Hurwitz;
@@ -52,9 +52,10 @@ impl Objective {
         }
     }
 
-    /// Lower is better; infinite for a design that is never stable (for
-    /// the lowest stable speed: not for `speeds.min_width` at a stretch)
-    /// or invalid.
+    /// Lower is better; infinite for a design that is never stable as the
+    /// objective needs (for the lowest stable speed: not for
+    /// `speeds.min_width` at a stretch; for the width: at no speed below
+    /// the width's limit).
     fn score(self, h: &Hurwitz, speeds: Speeds) -> f64 {
         match self {
             Objective::MinStableSpeed => h
@@ -63,7 +64,7 @@ impl Objective {
                 .find(|iv| iv.high.is_none_or(|high| high - iv.low >= speeds.min_width))
                 .map_or(f64::INFINITY, |iv| iv.low),
             Objective::MaxStableWidth => match Summary::of(h, speeds.width_limit) {
-                s if s.lowest.is_some() => -s.width,
+                s if s.width > 0.0 => -s.width,
                 _ => f64::INFINITY,
             },
         }
@@ -92,14 +93,13 @@ pub struct Optimum {
 }
 
 /// The search over `bounds` (distinct parameters) from `template`'s base
-/// values; when no design the search analysed counts as stable, how many
-/// it analysed.
+/// values; when no design the search analysed counts, what it saw.
 pub fn optimize(
     template: &Template,
     bounds: &[Bounds],
     objective: Objective,
     speeds: Speeds,
-) -> Result<Optimum, usize> {
+) -> Result<Optimum, NotFound> {
     let search = Search {
         template,
         bounds,
@@ -113,10 +113,11 @@ pub fn optimize(
     let d = bounds.len().max(1) as f64;
     let n = ((GRID_BUDGET as f64).powf(1.0 / d).floor() as usize).clamp(3, MAX_GRID_STEPS);
     let total = n.pow(bounds.len() as u32);
-    let grid: Vec<(f64, usize)> = (0..total)
+    let assessed: Vec<(f64, Assessment)> = (0..total)
         .into_par_iter()
-        .map(|k| (search.score(&search.grid_point(k, n)), k))
+        .map(|k| search.assess(&search.grid_point(k, n)))
         .collect();
+    let grid: Vec<(f64, usize)> = assessed.iter().enumerate().map(|(k, a)| (a.0, k)).collect();
     let mut ranked: Vec<(f64, usize)> = grid.into_iter().filter(|(s, _)| s.is_finite()).collect();
     ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let beam: Vec<Point> = ranked
@@ -128,7 +129,19 @@ pub fn optimize(
     let (best, zoomed) = search.zoom(beam, steps);
     let evaluated = total + zoomed;
     let Some((_, point)) = best else {
-        return Err(evaluated);
+        let blank = assessed
+            .iter()
+            .filter(|a| matches!(a.1, Assessment::Blank(_)))
+            .count();
+        return Err(NotFound {
+            evaluated,
+            blank,
+            first_blank: assessed.iter().find_map(|a| match a.1 {
+                Assessment::Blank(b) => Some(b),
+                _ => None,
+            }),
+            stable: assessed.iter().filter(|a| a.1 == Assessment::Stable).count(),
+        });
     };
     let values = search.values(&point);
     let summary =
@@ -157,8 +170,16 @@ impl Search<'_> {
     }
 
     fn score(&self, point: &[f64]) -> f64 {
-        analyse_values(self.template, &self.values(point))
-            .map_or(f64::INFINITY, |h| self.objective.score(&h, self.speeds))
+        self.assess(point).0
+    }
+
+    /// The score of the design at `point`, and what it is.
+    fn assess(&self, point: &[f64]) -> (f64, Assessment) {
+        match analyse_values(self.template, &self.values(point)) {
+            Err(blank) => (f64::INFINITY, Assessment::Blank(blank)),
+            Ok(h) if h.intervals.is_empty() => (f64::INFINITY, Assessment::NeverStable),
+            Ok(h) => (self.objective.score(&h, self.speeds), Assessment::Stable),
+        }
     }
 
     /// The `k`-th point of the grid of `n` values per parameter.
@@ -239,6 +260,32 @@ impl Search<'_> {
             .map(|(b, (&x, (&o, &s)))| (x + f64::from(o) * s).clamp(b.low, b.high))
             .collect()
     }
+}
+
+/// What a design of the search is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Assessment {
+    /// Out of range, or overflowing.
+    Blank(Blank),
+    /// Stable at no speed.
+    NeverStable,
+    /// Stable at some speed (its score says whether as the objective needs).
+    Stable,
+}
+
+/// Why the search found no design: what its grid saw.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NotFound {
+    /// How many designs it analysed.
+    pub evaluated: usize,
+    /// How many of the grid's were blank (out of range, or overflowing).
+    pub blank: usize,
+    /// The first blank design's reason.
+    pub first_blank: Option<Blank>,
+    /// How many of the grid's were stable at some speed, though not as the
+    /// objective needs (no band at least `min_width` wide, or none below
+    /// the width's limit).
+    pub stable: usize,
 }
 
 /// A point of the search and its score.

@@ -260,7 +260,8 @@ fn the_optimum_is_deterministic_and_its_parameter_file_reproduces_it() {
         Objective::MaxStableWidth,
         SPEEDS,
     );
-    assert_eq!(tried.unwrap_err(), 201);
+    let why = tried.unwrap_err();
+    assert_eq!((why.evaluated, why.blank, why.stable), (201, 0, 0));
 }
 
 /// The objective by brute force: the lowest speed of the first stable

@@ -31,7 +31,7 @@ pub enum Route {
 }
 
 /// "basic bicycle", or the bicycle with its additions.
-fn described(name: &str) -> String {
+pub(crate) fn described(name: &str) -> String {
     match name {
         "basic" => "basic bicycle".into(),
         "all" => "bicycle with all four additions".into(),

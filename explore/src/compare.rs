@@ -134,8 +134,9 @@ pub fn table(bicycles: &[Bicycle]) -> String {
         })
         .collect();
     let mut out = format!(
-        "whipple compare: {} bicycles, speeds in {} (exact: closed-form Routh-Hurwitz)\n",
+        "whipple compare: {} bicycle{}, speeds in {} (exact: closed-form Routh-Hurwitz)\n",
         bicycles.len(),
+        if bicycles.len() == 1 { "" } else { "s" },
         unit.name()
     );
     for r in [&header].into_iter().chain(&rows) {

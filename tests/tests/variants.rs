@@ -179,7 +179,16 @@ fn model_names_parse_and_unknown_names_are_errors() {
     for set in Additions::every() {
         assert_eq!(Additions::from_name(&set.name()).unwrap(), set, "{}", set.name());
     }
-    for bad in ["tandem", "", "basic+front-gyrostat", "front-gyrostat+"] {
+    for bad in [
+        "tandem",
+        "",
+        "basic+front-gyrostat",
+        "front-gyrostat+",
+        "all+all",
+        "all+steer-spring",
+        "steer-spring+steer-spring",
+        "steer-spring-damper+steer-damper",
+    ] {
         let err = Additions::from_name(bad).unwrap_err().to_string();
         assert!(err.contains(&format!("{bad:?}")), "{err}");
     }

@@ -1,6 +1,7 @@
 //! `whipple derive --route newton-euler`: Weir's four equations, Döhring's
 //! pair, and the proof steps that the two routes agree.
 
+use super::described;
 use crate::{CliError, DeriveFormat};
 use serde_json::{json, Map, Value};
 use std::time::Duration;
@@ -117,9 +118,9 @@ fn ms(d: Duration) -> f64 {
 fn text(ctx: &Context, run: &Run, equations: &Collected) -> String {
     let [l, n, p] = run.timings;
     let mut o = format!(
-        "whipple derive --route newton-euler: the {} bicycle; Lagrangian route {:.1} ms, \
+        "whipple derive --route newton-euler: the {}; Lagrangian route {:.1} ms, \
          Newton-Euler route {:.1} ms, proofs {:.1} ms ({} expression nodes)\n",
-        run.name,
+        described(run.name),
         ms(l),
         ms(n),
         ms(p),
@@ -165,8 +166,8 @@ fn text(ctx: &Context, run: &Run, equations: &Collected) -> String {
 
 fn latex(ctx: &mut Context, run: &Run, equations: &Collected) -> String {
     let mut o = format!(
-        "% whipple derive --route newton-euler --format latex: the {} bicycle\n",
-        run.name
+        "% whipple derive --route newton-euler --format latex: the {}\n",
+        described(run.name)
     );
     for (_, name, terms) in equations {
         o.push_str(&format!("% {name}: {}\n\\begin{{align*}}\n", describe(name)));

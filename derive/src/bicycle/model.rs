@@ -179,7 +179,7 @@ pub struct Additions(u8);
 
 /// A model name that is neither `basic`, an addition, nor an alias.
 #[derive(Clone, Debug, PartialEq, Eq, Error)]
-#[error("unknown model {name:?}: use basic, {}, steer-spring-damper or all, or additions joined by '+'", Addition::ALL.map(Addition::name).join(", "))]
+#[error("unknown model {name:?}: use basic, {}, steer-spring-damper or all, or distinct additions joined by '+'", Addition::ALL.map(Addition::name).join(", "))]
 pub struct UnknownModel {
     /// The name that was not recognised.
     pub name: String,
@@ -236,20 +236,28 @@ impl Additions {
         let unknown = || UnknownModel {
             name: text.to_owned(),
         };
+        let alone = !text.contains('+');
         let mut set = Additions::NONE;
         for part in text.split('+') {
             let part = part.trim();
-            set = match part {
-                "basic" if !text.contains('+') => set,
-                "all" => Additions::ALL,
-                "steer-spring-damper" => set.with(Addition::SteerSpring).with(Addition::SteerDamper),
-                _ => set.with(
+            let adds: &[Addition] = match part {
+                "basic" if alone => &[],
+                "all" if alone => &Addition::ALL,
+                "steer-spring-damper" => &[Addition::SteerSpring, Addition::SteerDamper],
+                _ => std::slice::from_ref(
                     Addition::ALL
-                        .into_iter()
+                        .iter()
                         .find(|a| a.name() == part)
                         .ok_or_else(unknown)?,
                 ),
             };
+            for &a in adds {
+                // Each addition once: `steer-spring+steer-spring` is a slip.
+                if set.contains(a) {
+                    return Err(unknown());
+                }
+                set = set.with(a);
+            }
         }
         Ok(set)
     }

@@ -200,8 +200,7 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
     let base = (template.base().get(x.field), template.base().get(y.field));
     let described = format!("{} over {} and {}", source.name, x.field.name(), y.field.name());
     let mut report = summary(&source, &template, &map, metric, limit, base, computed);
-    let mut files: Vec<(&str, &PathBuf, Vec<u8>)> = Vec::new();
-    if let Some(path) = &args.output {
+    let image: Option<Vec<u8>> = args.output.as_ref().map(|_| {
         let labels = Labels {
             title: format!("{}: {}", source.name, metric.describe()),
             subtitle: format!(
@@ -214,25 +213,35 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
             base,
             saturate: limit,
         };
-        let png = heatmap::draw(&map, metric, &labels).png(&format!("{MARKER}: {described}"));
-        files.push(("-o", path, png));
-    }
-    if let Some(path) = &args.csv {
-        let text = csv::text(&map, units.table_speed(), &described).expect("rows were computed");
-        files.push(("--csv", path, text.into_bytes()));
-    }
-    let outputs: Vec<Output> = files
+        heatmap::draw(&map, metric, &labels).png(&format!("{MARKER}: {described}"))
+    });
+    let table = args
+        .csv
+        .as_ref()
+        .map(|_| csv::parts(&map, units.table_speed(), &described).expect("rows were computed"));
+    let image_pieces: Vec<&[u8]> = image.iter().map(Vec::as_slice).collect();
+    // The CSV's rows are written as the map keeps them, not joined first.
+    let table_pieces: Vec<&[u8]> = table
         .iter()
-        .map(|(option, path, content)| Output {
-            option,
-            path,
-            marker: MARKER,
-            content,
-        })
+        .flat_map(|(head, rows)| std::iter::once(head.as_bytes()).chain(rows.iter().map(|r| r.as_bytes())))
         .collect();
+    let mut outputs: Vec<Output> = Vec::new();
+    for (option, path, content) in [
+        ("-o", &args.output, &image_pieces),
+        ("--csv", &args.csv, &table_pieces),
+    ] {
+        if let Some(path) = path {
+            outputs.push(Output {
+                option,
+                path,
+                marker: MARKER,
+                content,
+            });
+        }
+    }
     output::write_all(&outputs)?;
-    for (_, path, _) in &files {
-        report += &format!("wrote {}\n", path.display());
+    for o in &outputs {
+        report += &format!("wrote {}\n", o.path.display());
     }
     if args.output.is_none() && args.csv.is_none() {
         report += "(give -o FILE.png to draw the map, --csv FILE for every design)\n";
@@ -506,7 +515,7 @@ pub fn compare_cmd(args: CompareArgs) -> Result<(), CliError> {
             option: "--plot",
             path,
             marker: compare::MARKER,
-            content: svg.as_bytes(),
+            content: &[svg.as_bytes()],
         }])?;
     }
     output::print(&match args.format {

@@ -23,7 +23,7 @@ pub fn save(path: &Path, svg: &str, command: &str) -> Result<(), CliError> {
         option: "--plot",
         path,
         marker: &marker,
-        content: content.as_bytes(),
+        content: &[content.as_bytes()],
     }])
 }
 

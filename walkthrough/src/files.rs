@@ -17,19 +17,19 @@ pub fn companion_path(main: &Path, name: &str) -> PathBuf {
 /// after checking every one of them (so that a refusal writes nothing):
 /// the files written, companions first.
 pub fn write_rendered(path: &Path, rendered: &Rendered) -> Result<Vec<PathBuf>, OutputError> {
-    let mut files: Vec<(PathBuf, &str)> = rendered
+    let mut files: Vec<(PathBuf, &[u8])> = rendered
         .companions
         .iter()
-        .map(|(name, text)| (companion_path(path, name), text.as_str()))
+        .map(|(name, text)| (companion_path(path, name), text.as_bytes()))
         .collect();
-    files.push((path.to_owned(), &rendered.main));
+    files.push((path.to_owned(), rendered.main.as_bytes()));
     let outputs: Vec<Output> = files
         .iter()
         .map(|(p, text)| Output {
             option: "-o",
             path: p,
             marker: MARKER,
-            content: text.as_bytes(),
+            content: std::slice::from_ref(text),
         })
         .collect();
     write_all(&outputs)?;

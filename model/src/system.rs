@@ -498,9 +498,20 @@ impl SpeedModel {
     /// (then the matrix route) where that cannot vouch for the result.
     pub fn eigenvalue_sweep(&self, speeds: &[f64]) -> Result<Vec<[Complex; 4]>, SystemError> {
         let mut out: Vec<[Complex; 4]> = Vec::with_capacity(speeds.len());
-        for &v in speeds {
-            let tracked = match out.last() {
-                Some(previous) if v.is_finite() => quartic::refine(&self.characteristic_at(v), previous),
+        for (k, &v) in speeds.iter().enumerate() {
+            // From the line through the previous two speeds' eigenvalues
+            // (Newton then needs a step fewer), or from the previous ones.
+            let start = match (k.checked_sub(2), out.last()) {
+                (Some(j), Some(previous)) if speeds[j] != speeds[k - 1] => {
+                    let t = (v - speeds[k - 1]) / (speeds[k - 1] - speeds[j]);
+                    Some(std::array::from_fn(|i| {
+                        previous[i] + (previous[i] - out[j][i]) * t
+                    }))
+                }
+                (_, previous) => previous.copied(),
+            };
+            let tracked = match start {
+                Some(start) if v.is_finite() => quartic::refine(&self.characteristic_at(v), &start),
                 _ => None,
             };
             out.push(match tracked {

@@ -1,16 +1,17 @@
 //! The best design within bounds: a deterministic, bounded search. A grid
 //! over the bounds (about [`GRID_BUDGET`] designs) finds the stable region
 //! wherever the grid resolves it. From its [`BEAM`] best points a zoom
-//! refines: each level looks at a finer grid around every point kept (all
-//! combinations of moves along the parameters, so that it follows a ridge
-//! no single parameter can, such as the edge where a band is just the
-//! minimum width), pools them with the points kept, and keeps the best
-//! [`BEAM`], until the steps are below a tolerance. Every design is
-//! analysed exactly.
+//! refines: each level looks at a small grid of moves around every point
+//! kept (all combinations of moves along the parameters, so that it follows
+//! a ridge no single parameter can, such as the edge where a band is just
+//! the minimum width), pools them with the points kept, and keeps the best
+//! [`BEAM`]; the move's unit halves when the best does not improve, until
+//! it is below a tolerance. Every design is analysed exactly, and once.
 
 use crate::evaluate::{analyse_values, evaluate, Blank, Summary};
 use crate::sweep::Bounds;
 use rayon::prelude::*;
+use rustc_hash::FxHashMap;
 use whipple_model::hurwitz::Hurwitz;
 use whipple_model::values::{FormValues, Template};
 
@@ -117,8 +118,12 @@ pub fn optimize(
         .into_par_iter()
         .map(|k| search.assess(&search.grid_point(k, n)))
         .collect();
-    let grid: Vec<(f64, usize)> = assessed.iter().enumerate().map(|(k, a)| (a.0, k)).collect();
-    let mut ranked: Vec<(f64, usize)> = grid.into_iter().filter(|(s, _)| s.is_finite()).collect();
+    let mut ranked: Vec<(f64, usize)> = assessed
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| a.0.is_finite())
+        .map(|(k, a)| (a.0, k))
+        .collect();
     ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let beam: Vec<Point> = ranked
         .iter()
@@ -234,8 +239,22 @@ impl Search<'_> {
                 .flat_map(|(_, p)| moves.iter().map(|m| self.moved(p, m, &units)))
                 .filter(|c| !beam.iter().any(|(_, p)| p == c))
                 .collect();
-            evaluated += candidates.len();
-            let scored: Vec<Point> = candidates.into_par_iter().map(|c| (self.score(&c), c)).collect();
+            // The points kept lie a few units apart, so their neighbourhoods
+            // overlap: each distinct candidate is analysed once.
+            let mut first: FxHashMap<Vec<u64>, usize> = FxHashMap::default();
+            let distinct: Vec<&Vec<f64>> = candidates
+                .iter()
+                .filter(|c| {
+                    let next = first.len();
+                    *first.entry(bits(c)).or_insert(next) == next
+                })
+                .collect();
+            evaluated += distinct.len();
+            let scores: Vec<f64> = distinct.into_par_iter().map(|c| self.score(c)).collect();
+            let scored: Vec<Point> = candidates
+                .into_iter()
+                .map(|c| (scores[first[&bits(&c)]], c))
+                .collect();
             let mut pool: Vec<Point> = beam
                 .into_iter()
                 .chain(scored)
@@ -260,6 +279,11 @@ impl Search<'_> {
             .map(|(b, (&x, (&o, &s)))| (x + f64::from(o) * s).clamp(b.low, b.high))
             .collect()
     }
+}
+
+/// A point's coordinates as bits, to recognise a point met before.
+fn bits(point: &[f64]) -> Vec<u64> {
+    point.iter().map(|x| x.to_bits()).collect()
 }
 
 /// What a design of the search is.

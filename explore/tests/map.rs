@@ -92,7 +92,7 @@ fn csv_has_one_row_per_cell_with_the_exact_intervals() {
     let text = csv::text(&m, "mph", "schwinn-varsity over c_f and lambda").unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 2 + 9);
-    assert!(lines[0].starts_with(csv::MARKER));
+    assert!(lines[0].starts_with(&format!("# {}:", csv::MARKER)));
     assert_eq!(
         lines[1],
         "c_f,lambda,status,min_stable_speed_mph,stable_width_mph,weave_speed_mph,capsize_speed_mph,stable_intervals_mph,reason"

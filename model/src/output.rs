@@ -64,15 +64,12 @@ impl Output<'_> {
     /// Whether the file may be written: its folder exists, and it is
     /// absent or a regular file this command wrote.
     fn check(&self) -> Result<(), OutputError> {
-        let name_given = self.path.file_name().is_some();
-        if !name_given {
+        if self.path.file_name().is_none() {
             return Err(self.error("not a file name"));
         }
-        if !folder(self.path).is_dir() {
-            return Err(self.error(format!(
-                "the folder {} does not exist",
-                folder(self.path).display()
-            )));
+        let dir = folder(self.path);
+        if !dir.is_dir() {
+            return Err(self.error(format!("the folder {} does not exist", dir.display())));
         }
         let meta = match std::fs::metadata(self.path) {
             Ok(meta) => meta,

@@ -494,8 +494,9 @@ impl SpeedModel {
 
     /// Eigenvalues at each of `speeds`, as [`SpeedModel::eigenvalues`] gives
     /// them, faster along a sweep: each speed starts Newton's method from
-    /// the previous speed's eigenvalues, and falls back to the closed form
-    /// (then the matrix route) where that cannot vouch for the result.
+    /// the line through the previous two speeds' eigenvalues, and falls back
+    /// to the closed form (then the matrix route) where that cannot vouch for
+    /// the result.
     pub fn eigenvalue_sweep(&self, speeds: &[f64]) -> Result<Vec<[Complex; 4]>, SystemError> {
         let mut out: Vec<[Complex; 4]> = Vec::with_capacity(speeds.len());
         for (k, &v) in speeds.iter().enumerate() {

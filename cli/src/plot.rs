@@ -18,7 +18,7 @@ pub fn save(path: &Path, svg: &str, command: &str) -> Result<(), CliError> {
         )));
     }
     let marker = format!("{}{command}", whipple_model::output::PREFIX);
-    let content = format!("<!-- {marker} -->\n{svg}");
+    let content = whipple_model::output::marked_xml(&marker, svg);
     output::write_all(&[output::Output {
         option: "--plot",
         path,

@@ -221,7 +221,7 @@ pub fn plot(bicycles: &[Bicycle], series: &[Series]) -> Result<String, DrawError
         )?;
         root.present().map_err(draw_err)?;
     }
-    Ok(format!("<!-- {MARKER} -->\n{svg}"))
+    Ok(whipple_model::output::marked_xml(MARKER, &svg))
 }
 
 /// One panel: `part` of every eigenvalue of every bicycle against speed,

@@ -93,7 +93,10 @@ fn blocks(ctx: &Context, bs: &[Block], stem: &str, o: &mut String, companions: &
                     escape(&f.description),
                     escape(&f.caption)
                 ));
-                companions.push((name, format!("<!-- {MARKER} -->\n{}\n", f.to_svg())));
+                companions.push((
+                    name,
+                    whipple_model::output::marked_xml(MARKER, &format!("{}\n", f.to_svg())),
+                ));
             }
             Block::Table(t) => {
                 o.push_str(&format!("{}\n\n", escape(&t.caption)));

@@ -176,6 +176,21 @@ fn bad_files_exit_2_with_a_position() {
         err.contains(&format!("huge.toml:{line}:9: too large to compare")),
         "{err}"
     );
+    // Definitions that each use the two before them are bounded once each
+    // (bounding them afresh at every use took exponential time).
+    let mut chain = String::from("[definitions]\nd0 = \"c\"\nd1 = \"c\"\n");
+    for k in 2..40 {
+        chain += &format!("d{k} = \"d{} + d{}\"\n", k - 1, k - 2);
+    }
+    let fib = dir.join("fib.toml");
+    let with = text
+        .replacen("[coefficients]\n", &format!("{chain}\n[coefficients]\n"), 1)
+        .replacen("a1 = \"T_yy\"", "a1 = \"T_yy*d39/c\"", 1);
+    assert!(with.contains("d39/c"));
+    std::fs::write(&fib, with).unwrap();
+    let out = whipple(&["diff", &fib.display().to_string()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("too large to compare"));
     // --all over a folder without models is an error, not silence.
     let empty = dir.join("empty");
     std::fs::create_dir_all(&empty).unwrap();

@@ -42,6 +42,10 @@ pub struct Symbol {
     pub ours: Option<ExprId>,
     /// Its value in their notation (definitions).
     pub theirs: Option<ExprId>,
+    /// The bound on its value's size expanded (definitions), found once
+    /// when it is resolved: a definition used by many others is not
+    /// bounded again for each.
+    pub size: Option<SizeBound>,
     /// Its dimension, once known.
     pub dim: Option<Dim>,
 }
@@ -162,6 +166,7 @@ impl Notation {
                     at: name.at,
                     ours: None,
                     theirs: None,
+                    size: None,
                     dim: None,
                 },
             );
@@ -244,14 +249,14 @@ impl Notation {
     }
 
     /// The bound on the size of `e` (their notation) expanded, with every
-    /// definition it uses expanded too.
+    /// definition it uses expanded too (by the bound each got when it was
+    /// resolved).
     fn size_of(&self, e: ExprId) -> SizeBound {
         self.tc.expanded_size_bound(e, &|a| {
             let View::Sym(s) = self.tc.view(a) else {
                 return None;
             };
-            let theirs = self.symbols.get(self.tc.symbol_name(s))?.theirs?;
-            Some(self.size_of(theirs))
+            self.symbols.get(self.tc.symbol_name(s))?.size.clone()
         })
     }
 
@@ -269,6 +274,7 @@ impl Notation {
                 at: 0,
                 ours: Some(e),
                 theirs: None,
+                size: None,
                 dim,
             },
         );
@@ -391,9 +397,11 @@ impl Notation {
                     Err(DimError::Unknown(_)) => next.push((i, v)),
                     Err(err) => return Err(dim_error(m, &e.value, &self.tc, err)),
                     Ok(dim) => {
+                        let size = self.size_of(v);
                         let s = self.symbols.get_mut(&e.name.name).expect("declared");
                         s.theirs = Some(v);
                         s.dim = Some(dim);
+                        s.size = Some(size);
                     }
                 }
             }

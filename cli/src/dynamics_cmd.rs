@@ -6,19 +6,16 @@
 use crate::analysis_cmd::{Report, Source};
 use crate::{dynamics_plot, output, plot, Bicycle, CliError};
 use clap::{Args, ValueEnum};
-use serde_json::{json, Value};
 use std::path::PathBuf;
-use whipple_dynamics::modes::{modes, Modes};
-use whipple_dynamics::plant::{Plant, COORDINATES};
-use whipple_dynamics::response::{log_frequencies, Input, Output, TransferFunction};
-use whipple_dynamics::simulate::{runs, Simulation};
-use whipple_dynamics::spec::{forcing, initial_state};
-use whipple_dynamics::{json as djson, DynamicsError};
-use whipple_model::hurwitz;
+use whipple_dynamics::modes::Modes;
+use whipple_dynamics::plant::COORDINATES;
+use whipple_dynamics::response::TransferFunction;
+use whipple_dynamics::simulate::Simulation;
+use whipple_dynamics::{spec, DynamicsError};
 use whipple_model::number::compact;
-use whipple_model::system::SpeedModel;
-use whipple_model::units::Units;
-use whipple_report::json::{model_description, pretty, warnings as warnings_json};
+use whipple_model::plausibility::Warning;
+use whipple_report::json::{model_description, pretty};
+use whipple_report::motion::{Motion, SimulateRequest};
 use whipple_report::Range;
 
 /// Output formats of the dynamics commands.
@@ -74,7 +71,7 @@ pub struct ResponseArgs {
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
     /// Frequencies of the frequency response, Hz: LOW:HIGH:N, log spaced.
-    #[arg(long, default_value = "0.01:100:200", value_name = "LOW:HIGH:N")]
+    #[arg(long, default_value = spec::DEFAULT_FREQUENCIES, value_name = "LOW:HIGH:N")]
     frequencies: String,
     /// Write an SVG Bode plot (magnitude and phase against frequency).
     #[arg(long, value_name = "FILE.svg")]
@@ -133,79 +130,17 @@ fn at_option(option: &str) -> impl Fn(DynamicsError) -> CliError + '_ {
     }
 }
 
-/// The loaded bicycle with its units and finite model.
-struct Loaded {
-    source: Source,
-    model: SpeedModel,
-    units: Units,
+/// The bicycle `bicycle` names, with its units and finite model.
+fn load(bicycle: &Bicycle) -> Result<Motion, CliError> {
+    let source = Source::load(bicycle.preset.as_deref(), bicycle.params.as_deref())?;
+    Ok(Motion::new(source))
 }
 
-impl Loaded {
-    fn new(bicycle: &Bicycle) -> Result<Loaded, CliError> {
-        let source = Source::load(bicycle.preset.as_deref(), bicycle.params.as_deref())?;
-        let model = source.conversion.model;
-        let units = source.set.units;
-        Ok(Loaded { source, model, units })
-    }
-
-    /// Base speed units per table unit.
-    fn speed_factor(&self) -> f64 {
-        self.units.table_speed_factor()
-    }
-
-    /// Reported angle units per radian.
-    fn angle_units(&self) -> f64 {
-        1.0 / self.units.angle_factor()
-    }
-
-    fn angle_name(&self) -> &'static str {
-        match self.units {
-            Units::Thesis => "deg",
-            Units::Si => "rad",
-        }
-    }
-
-    /// The plant at a table speed given by `option`.
-    fn plant(&self, option: &str, v: f64) -> Result<Plant, CliError> {
-        if !v.is_finite() {
-            return Err(usage(option, format!("{} is not a finite speed", compact(v))));
-        }
-        Plant::at(&self.model, v * self.speed_factor()).map_err(at_option(option))
-    }
-
-    /// Warnings of the design, reported on stderr, for the JSON.
-    fn warnings(&self) -> Value {
-        let h = hurwitz::analyse(&self.model);
-        let w = self.source.warnings(&h.intervals);
-        self.source.report(&w);
-        warnings_json(&self.source, &w)
-    }
-
-    /// The keys every dynamics JSON starts with.
-    fn envelope(&self, warnings: Value) -> Value {
-        json!({
-            "name": self.source.name,
-            "model": model_description(&self.source),
-            "coordinates": COORDINATES,
-            "units": {
-                "system": self.units.name(),
-                "speed": self.units.table_speed(),
-                "angle": self.angle_name(),
-                "time": "s",
-                "torque": match self.units { Units::Thesis => "lbm in^2/s^2", Units::Si => "N m" },
-                "eigenvalues": "1/s",
-            },
-            "notes": self.source.conversion.notes,
-            "warnings": warnings,
-        })
-    }
-}
-
-fn merge(mut base: Value, extra: Value) -> Value {
-    if let (Some(b), Value::Object(e)) = (base.as_object_mut(), extra) {
-        b.extend(e);
-    }
-    base
+/// The design's warnings, reported on stderr.
+fn warnings(m: &Motion) -> Vec<Warning> {
+    let w = m.warnings();
+    m.source.report(&w);
+    w
 }
 
 /// The speeds of `modes`, table units.
@@ -223,32 +158,26 @@ fn mode_speeds(a: &ModesArgs) -> Result<Vec<f64>, CliError> {
 
 /// `whipple modes`.
 pub fn modes_cmd(a: ModesArgs) -> Result<(), CliError> {
-    let l = Loaded::new(&a.bicycle)?;
+    let l = load(&a.bicycle)?;
     let speeds = mode_speeds(&a)?;
-    for &v in &speeds {
-        l.plant(if a.speed.is_some() { "--speed" } else { "--from" }, v)?;
-    }
-    let base: Vec<f64> = speeds.iter().map(|v| v * l.speed_factor()).collect();
-    let all = modes(&l.model, &base).map_err(at_option("--speed"))?;
+    let option = if a.speed.is_some() { "--speed" } else { "--from" };
+    let all = l.modes(option, &speeds).map_err(at_option(option))?;
     let mut taken = false;
     if let Some(path) = &a.plot {
         let svg = dynamics_plot::modes(&l.source.name, &all, l.speed_factor(), l.units.table_speed())?;
         taken = plot::save(path, &svg, "modes")?;
     }
-    let warnings = l.warnings();
+    let warnings = warnings(&l);
     output::report(
         &match a.format {
-            Format::Json => pretty(&merge(
-                l.envelope(warnings),
-                json!({ "speeds": djson::modes(&all, l.speed_factor()) }),
-            )),
+            Format::Json => pretty(&l.modes_json(&warnings, &all)),
             Format::Text => modes_text(&l, &all),
         },
         taken,
     )
 }
 
-fn modes_text(l: &Loaded, all: &[Modes]) -> String {
+fn modes_text(l: &Motion, all: &[Modes]) -> String {
     let unit = l.units.table_speed();
     let mut o = format!(
         "whipple modes: {} ({}); {}\n",
@@ -282,70 +211,26 @@ fn modes_text(l: &Loaded, all: &[Modes]) -> String {
     o
 }
 
-/// `LOW:HIGH:N` of `--frequencies`.
-fn frequencies(text: &str) -> Result<Vec<f64>, CliError> {
-    let bad = |why: &str| usage("--frequencies", format!("{text:?}: {why}"));
-    let parts: Vec<&str> = text.split(':').collect();
-    let [lo, hi, n] = parts[..] else {
-        return Err(bad("expected LOW:HIGH:N"));
-    };
-    let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad("expected numbers"));
-    let (lo, hi) = (num(lo)?, num(hi)?);
-    let n: usize = n.trim().parse().map_err(|_| bad("N must be a whole number"))?;
-    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
-        return Err(bad("need 0 < LOW < HIGH, finite"));
-    }
-    if !(2..=100_000).contains(&n) {
-        return Err(bad("N must be from 2 to 100000"));
-    }
-    Ok(log_frequencies(lo, hi, n))
-}
-
 /// `whipple response`.
 pub fn response_cmd(a: ResponseArgs) -> Result<(), CliError> {
-    let input = Input::from_name(&a.input).ok_or_else(|| {
-        usage(
-            "--input",
-            format!("{:?} is not steer-torque or lean-torque", a.input),
-        )
-    })?;
-    let output_name = Output::from_name(&a.output).ok_or_else(|| {
-        usage(
-            "--output",
-            format!("{:?} is not lean, steer, lean-rate or steer-rate", a.output),
-        )
-    })?;
-    let freqs = frequencies(&a.frequencies)?;
-    let l = Loaded::new(&a.bicycle)?;
-    let plant = l.plant("--speed", a.speed)?;
-    let design = &l.source.conversion.design;
-    let tf = TransferFunction::new(design, &l.model, plant.speed, input, output_name)
+    let input = spec::input(&a.input).map_err(at_option("--input"))?;
+    let output_name = spec::output(&a.output).map_err(at_option("--output"))?;
+    let freqs = spec::frequencies(&a.frequencies).map_err(at_option("--frequencies"))?;
+    let l = load(&a.bicycle)?;
+    let r = l
+        .response(a.speed, input, output_name, &freqs)
         .map_err(at_option("--speed"))?;
-    let bode = tf.bode(&freqs);
-    let weave = modes(&l.model, &[plant.speed])
-        .map_err(at_option("--speed"))?
-        .first()
-        .and_then(|m| {
-            m.modes
-                .iter()
-                .find(|x| x.name.name() == "weave" && x.eigenvalue.im > 0.0)
-                .map(|x| x.frequency_hz)
-        });
     let mut taken = false;
     if let Some(path) = &a.bode {
         let speed = format!("{} {}", compact(a.speed), l.units.table_speed());
-        let svg = dynamics_plot::bode(&l.source.name, &speed, &tf, &bode, weave)?;
+        let svg = dynamics_plot::bode(&l.source.name, &speed, &r.transfer, &r.bode, r.weave_hz)?;
         taken = plot::save_as("--bode", path, &svg, "response")?;
     }
-    let warnings = l.warnings();
-    let body = merge(
-        djson::transfer(&tf, l.speed_factor(), &bode),
-        json!({ "weave_frequency_hz": weave }),
-    );
+    let warnings = warnings(&l);
     output::report(
         &match a.format {
-            Format::Json => pretty(&merge(l.envelope(warnings), body)),
-            Format::Text => response_text(&l, &tf, weave),
+            Format::Json => pretty(&l.response_json(&warnings, &r)),
+            Format::Text => response_text(&l, &r.transfer, r.weave_hz),
         },
         taken,
     )
@@ -369,7 +254,7 @@ fn poly_text(c: &[f64]) -> String {
     terms.join(" + ").replace("+ -", "- ")
 }
 
-fn response_text(l: &Loaded, tf: &TransferFunction, weave: Option<f64>) -> String {
+fn response_text(l: &Motion, tf: &TransferFunction, weave: Option<f64>) -> String {
     let mut o = format!(
         "whipple response: {} ({}), {} to {} at {} {}\n{}\n\n",
         l.source.name,
@@ -420,55 +305,21 @@ fn response_text(l: &Loaded, tf: &TransferFunction, weave: Option<f64>) -> Strin
 
 /// `whipple simulate`.
 pub fn simulate_cmd(a: SimulateArgs) -> Result<(), CliError> {
-    if !(a.duration.is_finite() && a.duration > 0.0) {
-        return Err(usage(
-            "--duration",
-            format!("{} is not a positive finite time", compact(a.duration)),
-        ));
-    }
-    if !(2..=whipple_dynamics::simulate::MAX_SAMPLES).contains(&a.samples) {
-        return Err(usage(
-            "--samples",
-            format!(
-                "{} is not from 2 to {}",
-                a.samples,
-                whipple_dynamics::simulate::MAX_SAMPLES
-            ),
-        ));
-    }
-    let l = Loaded::new(&a.bicycle)?;
-    let initial = a
-        .initial
-        .as_deref()
-        .map(|t| initial_state(t, l.angle_units()))
-        .transpose()
-        .map_err(at_option("--initial"))?;
-    let force = a
-        .input
-        .as_deref()
-        .map(|t| forcing(t, a.duration))
-        .transpose()
-        .map_err(at_option("--input"))?;
-    let plant = l.plant("--speed", a.speed)?;
-    let runs = runs(
-        &l.model,
-        &plant,
-        initial.unwrap_or_default(),
-        force,
-        a.modes,
-        a.duration,
-        a.samples,
-    )
-    .map_err(at_option("--duration"))?;
+    let request = SimulateRequest {
+        speed: a.speed,
+        duration: a.duration,
+        samples: a.samples,
+        initial: a.initial.as_deref(),
+        input: a.input.as_deref(),
+        modes: a.modes,
+    };
+    let l = load(&a.bicycle)?;
+    let runs = l.simulate(&request).map_err(at_option("--duration"))?;
     let taken = write_simulation_files(&a, &l, &runs)?;
-    let warnings = l.warnings();
-    let runs_json = djson::runs(&runs, l.angle_units());
+    let warnings = warnings(&l);
     output::report(
         &match a.format {
-            Format::Json => pretty(&merge(
-                l.envelope(warnings),
-                json!({ "speed": a.speed, "duration": a.duration, "samples": a.samples, "runs": runs_json }),
-            )),
+            Format::Json => pretty(&l.simulate_json(&warnings, &request, &runs)),
             Format::Text => simulation_text(&l, &runs),
         },
         taken,
@@ -496,7 +347,7 @@ fn csv_text(runs: &[(String, Simulation)], angle_units: f64) -> String {
     o
 }
 
-fn simulation_text(l: &Loaded, runs: &[(String, Simulation)]) -> String {
+fn simulation_text(l: &Motion, runs: &[(String, Simulation)]) -> String {
     let unit = l.angle_name();
     let mut o = format!(
         "whipple simulate: {} ({}); {}\n",
@@ -527,7 +378,7 @@ fn simulation_text(l: &Loaded, runs: &[(String, Simulation)]) -> String {
 /// The plot and the CSV, all or none; whether one took stdout.
 fn write_simulation_files(
     a: &SimulateArgs,
-    l: &Loaded,
+    l: &Motion,
     runs: &[(String, Simulation)],
 ) -> Result<bool, CliError> {
     let marker = format!("{}simulate", whipple_model::output::PREFIX);

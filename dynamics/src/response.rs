@@ -217,6 +217,18 @@ impl TransferFunction {
     }
 }
 
+/// The weave's frequency (Hz) at speed `v` (base units), if the weave
+/// oscillates there: what a Bode plot marks.
+pub fn weave_frequency(model: &SpeedModel, v: f64) -> Result<Option<f64>, DynamicsError> {
+    let at = crate::modes::modes(model, &[v])?;
+    Ok(at.first().and_then(|m| {
+        m.modes
+            .iter()
+            .find(|x| x.name == crate::modes::ModeName::Weave && x.eigenvalue.im > 0.0)
+            .map(|x| x.frequency_hz)
+    }))
+}
+
 /// `n` frequencies spaced evenly in log from `low` to `high` Hz.
 pub fn log_frequencies(low: f64, high: f64, n: usize) -> Vec<f64> {
     let (a, b) = (low.log10(), high.log10());

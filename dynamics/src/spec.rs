@@ -1,9 +1,10 @@
-//! The simulation's inputs written as text, the same for every face
-//! (`whipple simulate --initial ... --input ...`, the Python package's
-//! `Bicycle.simulate`): errors name the option.
+//! The dynamics' inputs written as text, the same for every face
+//! (`whipple simulate --initial ... --input ...`, `whipple response
+//! --input ... --output ... --frequencies ...`, the Python package's
+//! `Bicycle.simulate`, the studio): errors name the option.
 
 use crate::plant::STATE;
-use crate::response::Input;
+use crate::response::{log_frequencies, Input, Output};
 use crate::simulate::{Forcing, Shape};
 use crate::DynamicsError;
 
@@ -96,4 +97,45 @@ pub fn forcing(text: &str, duration: f64) -> Result<Forcing, DynamicsError> {
         )));
     }
     Ok(Forcing { input, shape })
+}
+
+/// The frequencies of a frequency response when none are asked for: `LOW:HIGH:N`.
+pub const DEFAULT_FREQUENCIES: &str = "0.01:100:200";
+
+/// The most frequencies one frequency response may have.
+pub const MAX_FREQUENCIES: usize = 100_000;
+
+/// A torque by name (`--input` of `whipple response`).
+pub fn input(text: &str) -> Result<Input, DynamicsError> {
+    Input::from_name(text)
+        .ok_or_else(|| usage("--input", format!("{text:?} is not steer-torque or lean-torque")))
+}
+
+/// A response by name (`--output`).
+pub fn output(text: &str) -> Result<Output, DynamicsError> {
+    Output::from_name(text).ok_or_else(|| {
+        usage(
+            "--output",
+            format!("{text:?} is not lean, steer, lean-rate or steer-rate"),
+        )
+    })
+}
+
+/// `LOW:HIGH:N` (`--frequencies`, Hz): `N` frequencies spaced evenly in log.
+pub fn frequencies(text: &str) -> Result<Vec<f64>, DynamicsError> {
+    let bad = |why: &str| usage("--frequencies", format!("{text:?}: {why}"));
+    let parts: Vec<&str> = text.split(':').collect();
+    let [lo, hi, n] = parts[..] else {
+        return Err(bad("expected LOW:HIGH:N"));
+    };
+    let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad("expected numbers"));
+    let (lo, hi) = (num(lo)?, num(hi)?);
+    let n: usize = n.trim().parse().map_err(|_| bad("N must be a whole number"))?;
+    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
+        return Err(bad("need 0 < LOW < HIGH, finite"));
+    }
+    if !(2..=MAX_FREQUENCIES).contains(&n) {
+        return Err(bad(&format!("N must be from 2 to {MAX_FREQUENCIES}")));
+    }
+    Ok(log_frequencies(lo, hi, n))
 }

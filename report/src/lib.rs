@@ -4,7 +4,8 @@
 //! in the same shape: where a bicycle comes from ([`source`]), the stability
 //! report and its JSON ([`stability`]), eigenvalues against speed
 //! ([`eigen`]), the canonical form's report ([`canonical`]), the JSON pieces
-//! and the words the reports share ([`json`], [`text`]), the derivation's
+//! and the words the reports share ([`json`], [`text`]), how the bicycle
+//! moves ([`motion`]: modes, responses, simulations), the derivation's
 //! result ([`derivation`]), and the side view the studio draws
 //! ([`side_view`]).
 
@@ -12,6 +13,7 @@ pub mod canonical;
 pub mod derivation;
 pub mod eigen;
 pub mod json;
+pub mod motion;
 pub mod side_view;
 pub mod source;
 pub mod stability;

@@ -34,7 +34,7 @@ pub struct AnalyseRequest {
 }
 
 /// The design of a request, read as a parameter file named `design`.
-fn design(raw: &RawValue) -> Result<ParameterSet, ApiError> {
+pub(crate) fn design(raw: &RawValue) -> Result<ParameterSet, ApiError> {
     Ok(ParameterSet::from_json(raw.get(), "design")?)
 }
 

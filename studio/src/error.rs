@@ -68,3 +68,12 @@ impl From<whipple_explore::sweep::SpecError> for ApiError {
         ApiError::BadRequest(e.to_string())
     }
 }
+
+impl From<whipple_dynamics::DynamicsError> for ApiError {
+    /// The dynamics name the command line's option (`--speed: ...`); the
+    /// request's field has the option's name without the dashes.
+    fn from(e: whipple_dynamics::DynamicsError) -> ApiError {
+        let message = e.to_string();
+        ApiError::BadRequest(message.strip_prefix("--").unwrap_or(&message).to_owned())
+    }
+}

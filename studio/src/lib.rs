@@ -3,7 +3,8 @@
 //! a bicycle design in the browser. The page (plain HTML, CSS and
 //! JavaScript, embedded in the binary) calls a small JSON API
 //! (`docs/studio.md`) whose handlers only parse, call the crates below
-//! (`whipple-model`, `whipple-explore`, `whipple-report`) and format, so
+//! (`whipple-model`, `whipple-explore`, `whipple-report`,
+//! `whipple-dynamics`) and format, so
 //! every number is the one the command line prints.
 //!
 //! ```
@@ -20,9 +21,11 @@ mod body;
 mod catalogue;
 mod error;
 mod fields;
+mod motion;
 
 pub use api::MAX_MAP_CELLS;
 pub use error::ApiError;
+pub use motion::{MAX_FREQUENCIES, MAX_MODE_SPEEDS, MAX_SAMPLES};
 
 use axum::extract::DefaultBodyLimit;
 use axum::http::{header, Method, Uri};
@@ -52,6 +55,9 @@ pub fn router() -> Router {
         .route("/api/analyse", post(api::analyse))
         .route("/api/map", post(api::map))
         .route("/api/parse", post(api::parse))
+        .route("/api/modes", post(motion::modes))
+        .route("/api/response", post(motion::response))
+        .route("/api/simulate", post(motion::simulate))
         .fallback(not_found)
         .method_not_allowed_fallback(not_allowed)
         .layer(DefaultBodyLimit::max(BODY_LIMIT))

@@ -12,8 +12,10 @@ use axum::http::{Request, StatusCode};
 use http_body_util::BodyExt;
 use serde_json::{json, Value};
 use tower::ServiceExt;
-use whipple_model::presets::preset;
+use whipple_dynamics::spec;
+use whipple_model::presets::{preset, NAMES};
 use whipple_report::canonical::CanonicalReport;
+use whipple_report::motion::{Motion, SimulateRequest};
 use whipple_report::Source;
 
 /// (bicycle, weave speed, capsize speed) in m/s, from BicycleParameters.
@@ -49,9 +51,7 @@ fn conforms(path: &str, status: StatusCode, value: &Value) {
     } else {
         "studio-error".into()
     };
-    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../docs/schema")
-        .join(format!("{name}.json"));
+    let file = schemas().join(format!("{name}.json"));
     let Ok(text) = std::fs::read_to_string(&file) else {
         // A page or asset, not an API answer.
         assert!(
@@ -62,7 +62,10 @@ fn conforms(path: &str, status: StatusCode, value: &Value) {
         return;
     };
     let schema: Value = serde_json::from_str(&text).unwrap();
-    let validator = jsonschema::draft202012::new(&schema).unwrap();
+    let validator = jsonschema::draft202012::options()
+        .with_retriever(SchemaFiles)
+        .build(&schema)
+        .unwrap();
     let errors: Vec<String> = validator
         .iter_errors(value)
         .map(|e| format!("{}: {e}", e.instance_path()))
@@ -72,6 +75,26 @@ fn conforms(path: &str, status: StatusCode, value: &Value) {
         "{path} ({status}) against {name}: {}",
         errors.join("; ")
     );
+}
+
+fn schemas() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/schema")
+}
+
+/// The other files of `docs/schema/` that a schema's `$ref` names (the
+/// dynamics endpoints answer with the CLI's documents, so their schemas
+/// are the CLI's).
+struct SchemaFiles;
+
+impl jsonschema::Retrieve for SchemaFiles {
+    fn retrieve(
+        &self,
+        uri: &jsonschema::Uri<String>,
+    ) -> Result<Value, Box<dyn std::error::Error + Send + Sync>> {
+        let name = uri.path().as_str().rsplit('/').next().unwrap_or_default();
+        let text = std::fs::read_to_string(schemas().join(name))?;
+        Ok(serde_json::from_str(&text)?)
+    }
 }
 
 async fn post(path: &str, body: &Value) -> (StatusCode, Value) {
@@ -436,4 +459,168 @@ async fn fifty_clients_at_once_get_their_own_answers() {
     }
     stop.send(()).unwrap();
     server.await.unwrap().unwrap();
+}
+
+/// A preset through the command line's own path (`--preset NAME`).
+fn cli(name: &str) -> Motion {
+    Motion::new(Source::preset(name).unwrap())
+}
+
+/// `v` without its warnings' file positions (the command line's name the
+/// preset, the studio's the posted design) to compare the rest exactly.
+fn unplaced(mut v: Value) -> Value {
+    for w in v["warnings"].as_array_mut().unwrap() {
+        w["at"] = Value::Null;
+    }
+    v
+}
+
+#[tokio::test]
+async fn modes_are_the_command_lines_json_for_every_preset() {
+    let c = catalogue().await;
+    let speeds = [0.5, 5.0, 12.0]; // table units: m/s or mph
+    for name in NAMES {
+        let m = cli(name);
+        let want = m.modes_json(&m.warnings(), &m.modes("--speed", &speeds).unwrap());
+        let body = json!({ "design": bicycle(&c, name), "speeds": speeds, "name": name });
+        let (s, got) = post("/api/modes", &body).await;
+        assert_eq!(s, StatusCode::OK, "{name}: {got}");
+        assert_eq!(unplaced(got), unplaced(want), "{name}");
+    }
+    // The benchmark's weave at 5 m/s, Meijaard et al. (2007), Table 2.
+    let body = json!({ "design": bicycle(&c, "benchmark"), "speeds": [5.0] });
+    let (_, got) = post("/api/modes", &body).await;
+    let weave = &got["speeds"][0]["modes"][0];
+    assert_eq!(weave["mode"], "weave");
+    assert!((weave["eigenvalue"]["re"].as_f64().unwrap() + 0.77534188219585).abs() < 1e-10);
+    assert!((weave["eigenvalue"]["im"].as_f64().unwrap().abs() - 4.46486771378823).abs() < 1e-10);
+}
+
+#[tokio::test]
+async fn modes_refuse_bad_speeds_naming_the_field() {
+    let design = bicycle(&catalogue().await, "benchmark");
+    let (s, v) = post("/api/modes", &json!({ "design": design, "speeds": [] })).await;
+    refused(s, &v, "speeds");
+    let many = vec![1.0; whipple_studio::MAX_MODE_SPEEDS + 1];
+    let (s, v) = post("/api/modes", &json!({ "design": design, "speeds": many })).await;
+    refused(s, &v, "speeds");
+    let (s, v) = post("/api/modes", &json!({ "design": design, "speeds": [1.0, 1e200] })).await;
+    refused(s, &v, "speeds[1]: at speed");
+    let nan = format!("{{\"design\": {design}, \"speeds\": [1, NaN]}}");
+    let (s, v) = call("POST", "/api/modes", nan.into_bytes()).await;
+    refused(s, &v, "speeds[1]");
+    let (s, v) = post("/api/modes", &json!({ "design": design })).await;
+    refused(s, &v, "speeds");
+    let (s, v) = post(
+        "/api/modes",
+        &json!({ "design": design, "speeds": [1], "speed": 1 }),
+    )
+    .await;
+    refused(s, &v, "speed");
+}
+
+#[tokio::test]
+async fn the_response_is_the_command_lines_json_with_its_bode_points() {
+    let c = catalogue().await;
+    for (name, speed) in [("benchmark", 5.0), ("schwinn-varsity", 12.0), ("benchmark", 0.5)] {
+        for (input, output) in [("steer-torque", "lean"), ("lean-torque", "steer-rate")] {
+            let m = cli(name);
+            let freqs = spec::frequencies(spec::DEFAULT_FREQUENCIES).unwrap();
+            let (i, o) = (spec::input(input).unwrap(), spec::output(output).unwrap());
+            let want = m.response_json(&m.warnings(), &m.response(speed, i, o, &freqs).unwrap());
+            let body = json!({ "design": bicycle(&c, name), "speed": speed, "input": input, "output": output, "name": name });
+            let (s, got) = post("/api/response", &body).await;
+            assert_eq!(s, StatusCode::OK, "{name}: {got}");
+            assert_eq!(got["bode"].as_array().unwrap().len(), 200);
+            assert_eq!(unplaced(got), unplaced(want), "{name} {input} {output}");
+        }
+    }
+    let body = json!({ "design": bicycle(&c, "benchmark"), "speed": 5.0, "input": "steer-torque", "output": "steer", "frequencies": "0.1:10:50" });
+    let (s, got) = post("/api/response", &body).await;
+    assert_eq!(s, StatusCode::OK, "{got}");
+    assert_eq!(got["bode"].as_array().unwrap().len(), 50);
+    assert_eq!(got["bode"][49]["frequency_hz"], json!(10.0));
+    let weave = got["weave_frequency_hz"].as_f64().unwrap();
+    assert!(
+        (weave - 4.46486771378823 / std::f64::consts::TAU).abs() < 1e-12,
+        "{weave}"
+    );
+}
+
+#[tokio::test]
+async fn the_response_refuses_bad_requests_naming_the_field() {
+    let design = bicycle(&catalogue().await, "benchmark");
+    let base = json!({ "design": design, "speed": 5.0, "input": "steer-torque", "output": "lean" });
+    let with = |key: &str, value: Value| {
+        let mut b = base.clone();
+        b[key] = value;
+        b
+    };
+    for (body, needle) in [
+        (with("input", json!("knee")), "input: \"knee\""),
+        (with("output", json!("yaw")), "output: \"yaw\""),
+        (with("frequencies", json!("1:0.1:10")), "frequencies"),
+        (with("frequencies", json!("0.01:100:20000")), "frequencies"),
+        (with("speed", json!(1e200)), "speed: at speed"),
+        (with("speed", json!("fast")), "speed"),
+        (with("spede", json!(5)), "spede"),
+    ] {
+        let (s, v) = post("/api/response", &body).await;
+        refused(s, &v, needle);
+    }
+    let mut missing = base.clone();
+    missing.as_object_mut().unwrap().remove("speed");
+    let (s, v) = post("/api/response", &missing).await;
+    refused(s, &v, "speed");
+}
+
+#[tokio::test]
+async fn simulate_is_the_command_lines_json_and_bounded() {
+    let c = catalogue().await;
+    let design = bicycle(&c, "benchmark");
+    for (initial, input, modes) in [
+        (None, Some("steer-torque=pulse:1:0.1:0.3"), false),
+        (Some("lean=0.01"), None, false),
+        (None, None, true),
+    ] {
+        let request = SimulateRequest {
+            speed: 5.0,
+            duration: 3.0,
+            samples: 301,
+            initial,
+            input,
+            modes,
+        };
+        let m = cli("benchmark");
+        let want = m.simulate_json(&m.warnings(), &request, &m.simulate(&request).unwrap());
+        let body = json!({ "design": design, "speed": 5.0, "duration": 3.0, "samples": 301, "initial": initial, "input": input, "modes": modes, "name": "benchmark" });
+        let (s, got) = post("/api/simulate", &body).await;
+        assert_eq!(s, StatusCode::OK, "{got}");
+        assert_eq!(got, want);
+        assert_eq!(got["runs"][0]["time"].as_array().unwrap().len(), 301);
+    }
+    let base = json!({ "design": design, "speed": 5.0, "duration": 3.0 });
+    let with = |key: &str, value: Value| {
+        let mut b = base.clone();
+        b[key] = value;
+        b
+    };
+    let (s, v) = post("/api/simulate", &base).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["samples"], json!(1001));
+    for (body, needle) in [
+        (with("samples", json!(whipple_studio::MAX_SAMPLES + 1)), "samples"),
+        (with("samples", json!(1)), "samples"),
+        (with("duration", json!(-1.0)), "duration"),
+        (with("input", json!("steer-torque=ramp:1:0.5")), "input"),
+        (with("initial", json!("yaw=1")), "initial"),
+        (with("speed", json!(1e200)), "speed: at speed"),
+        (
+            json!({ "design": design, "speed": 5.0, "duration": 3.0, "modes": true, "input": "steer-torque=step:1:0" }),
+            "modes",
+        ),
+    ] {
+        let (s, v) = post("/api/simulate", &body).await;
+        refused(s, &v, needle);
+    }
 }

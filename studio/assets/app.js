@@ -14,11 +14,19 @@ const state = {
   report: null, // the last good analysis
   sequence: 0, // the newest analysis request
   pendingSince: null,
+  tab: "design",
+  units: null, // the unit system the dynamics' speed inputs are in
+  modesSequence: 0,
+  modesSweep: null, // the last named eigenvalues over the speeds
+  responseSequence: 0,
   map: null,
   mapCursor: null,
 };
 // What the browser test reads: counters and the last durations (ms).
-window.studio = { redraws: 0, lastRedrawMs: null, maps: 0, lastMapMs: null, compares: 0, settled: false };
+window.studio = {
+  redraws: 0, lastRedrawMs: null, maps: 0, lastMapMs: null, compares: 0, settled: false,
+  modesRedraws: 0, lastModesMs: null, responses: 0, lastResponseMs: null, simulations: 0,
+};
 
 async function post(path, body) {
   const response = await fetch(path, {
@@ -32,17 +40,26 @@ async function post(path, body) {
 }
 
 // ---- tabs ----
-const TABS = ["design", "map", "compare"];
+const TABS = ["design", "modes", "response", "map", "compare"];
+// The tabs shown beside the parameters, which keep updating as they change.
+const BESIDE = ["design", "modes", "response"];
 function selectTab(name, focus) {
+  state.tab = name;
   for (const t of TABS) {
     const on = t === name;
     $(`tab-${t}`).setAttribute("aria-selected", String(on));
     $(`tab-${t}`).tabIndex = on ? 0 : -1;
     $(`panel-${t}`).hidden = !on;
   }
+  $("workbench").hidden = !BESIDE.includes(name);
+  $("workbench").dataset.tab = name;
   if (focus) $(`tab-${name}`).focus();
   if (name === "map") fillMapForm();
   if (name === "compare") fillCompareSlots();
+  if (state.design) {
+    refreshMotion(performance.now());
+    saveAddress();
+  }
 }
 for (const t of TABS) {
   $(`tab-${t}`).addEventListener("click", () => selectTab(t, false));
@@ -134,6 +151,7 @@ async function analyse() {
   const seq = ++state.sequence;
   window.studio.settled = false;
   const started = state.pendingSince ?? performance.now();
+  refreshMotion(started);
   try {
     const report = await post("/api/analyse", { design: state.design, speeds: SPEEDS, name: state.name });
     if (seq !== state.sequence) return; // a newer edit is on its way
@@ -212,8 +230,9 @@ function axes(g, w, h, x0, x1, y0, y1, xLabel) {
   g.moveTo(X(x0), Y(y0)); g.lineTo(X(x1), Y(y0));
   g.moveTo(X(x0), Y(y0)); g.lineTo(X(x0), Y(y1));
   g.stroke();
-  for (let x = Math.ceil(x0); x <= x1; x += 1) g.fillText(String(x), X(x) - 3, h - pad.b + 12);
-  g.fillText(xLabel, w - 60, h - 3);
+  const xStep = niceStep((x1 - x0) / 10);
+  for (let x = Math.ceil(x0 / xStep) * xStep; x <= x1; x += xStep) g.fillText(String(+x.toFixed(6)), X(x) - 3, h - pad.b + 12);
+  g.fillText(xLabel, w - 6 * xLabel.length, h - 3);
   const step = niceStep((y1 - y0) / 6);
   for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
     g.fillText(String(+y.toFixed(6)), 2, Y(y) + 4);
@@ -343,9 +362,265 @@ function drawSide(s, units) {
   }
 }
 
+// ---- modes and responses ----
+// Speeds are in the design's table units, as on the command line: m/s for
+// SI, mph for the thesis's units. These are the inputs' ranges, not results.
+const SPEED_SCALES = {
+  si: { unit: "m/s", max: 10, step: 0.05, start: 5, torque: "N m", angle: "rad" },
+  thesis: { unit: "mph", max: 25, step: 0.1, start: 12, torque: "lbm in^2/s^2", angle: "deg" },
+};
+const SWEEP = 201; // speeds of the named eigenvalues' plot
+const MODE_COLOURS = { weave: "#1f77b4", capsize: "#d62728", castor: "#2ca02c", unnamed: "#777" };
+
+function scale() {
+  return SPEED_SCALES[state.design.units] || SPEED_SCALES.si;
+}
+// The speed inputs start at the units' defaults whenever the unit system changes.
+function syncUnits() {
+  const s = scale();
+  if (state.units === state.design.units) return;
+  state.units = state.design.units;
+  for (const id of ["modes-speed", "response-speed"]) $(id).value = String(s.start);
+  Object.assign($("modes-slider"), { max: s.max, step: s.step, value: s.start });
+  for (const [cls, text] of [["speed-unit", s.unit], ["torque-unit", s.torque], ["angle-unit", s.angle]]) {
+    for (const e of document.getElementsByClassName(cls)) e.textContent = text;
+  }
+}
+
+// A control marked bad with a one-line reason, or cleared.
+function markControl(id, reason) {
+  const box = document.querySelector(`.control[data-control="${id}"]`);
+  box.classList.toggle("bad", Boolean(reason));
+  box.querySelector(".reason").textContent = reason || "";
+  $(id).setAttribute("aria-invalid", String(Boolean(reason)));
+}
+// The number typed in a control, or null (and the control marked).
+function readNumber(id, label) {
+  const text = $(id).value.trim();
+  const v = Number(text);
+  if (text === "" || !Number.isFinite(v)) {
+    markControl(id, `${label}: "${text}" is not a finite number`);
+    return null;
+  }
+  markControl(id, "");
+  return v;
+}
+// A server error at the control its message names, else in the status line.
+function routeError(message, controls, status) {
+  const line = message.split("\n")[0];
+  const field = line.split(/[:\[ ]/)[0];
+  const id = controls[field] && controls[field](line);
+  if (id) markControl(id, line);
+  else $(status).textContent = line;
+}
+
+function refreshMotion(started) {
+  if (!state.design) return;
+  syncUnits();
+  if (state.tab === "modes") refreshModes(started);
+  if (state.tab === "response") refreshResponse(started);
+}
+
+// The table at the chosen speed and, when the design changed (`sweep`),
+// the named eigenvalues over the speeds; a new speed alone redraws the
+// plot from the last sweep.
+async function refreshModes(started, sweep = true) {
+  const speed = readNumber("modes-speed", "speed");
+  if (speed === null) return; // the last good table and plot stay
+  const seq = ++state.modesSequence;
+  if (sweep) state.modesSweep = null; // a sweep of another design is no use
+  const s = scale();
+  const speeds = Array.from({ length: SWEEP }, (_, i) => (s.max * i) / (SWEEP - 1));
+  const ask = (speeds) => post("/api/modes", { design: state.design, speeds, name: state.name });
+  try {
+    const [at, over] = await Promise.all([ask([speed]), state.modesSweep || ask(speeds)]);
+    if (seq !== state.modesSequence) return;
+    state.modesSweep = over;
+    $("modes-status").textContent = `${at.name} at ${speed} ${at.units.speed}: ${at.speeds[0].modes.map((m) => m.mode).join(", ")}`;
+    drawModesTable(at.speeds[0]);
+    drawModesPlot(over, speed);
+    window.studio.modesRedraws += 1;
+    window.studio.lastModesMs = performance.now() - started;
+  } catch (e) {
+    if (seq === state.modesSequence) routeError(e.message, { speeds: () => "modes-speed" }, "modes-status");
+  }
+}
+
+const fixed = (v, n) => (v === null ? "–" : v.toFixed(n));
+function complexText(z) {
+  return `${z.re.toFixed(4)} ${z.im < 0 ? "−" : "+"} ${Math.abs(z.im).toFixed(4)}i`;
+}
+function drawModesTable(at) {
+  const head = "<tr><th>mode</th><th>eigenvalue [1/s]</th><th>f [Hz]</th><th>damping ratio</th><th>time to half / double [s]</th><th>lean, steer</th></tr>";
+  const rows = at.modes.map((m) => {
+    const times = m.time_to_half !== null ? `½ ${fixed(m.time_to_half, 3)}` : m.time_to_double !== null ? `×2 ${fixed(m.time_to_double, 3)}` : "–";
+    return `<tr data-mode="${m.mode}"><td><span class="swatch ${m.mode}">${m.mode}</span></td><td>${complexText(m.eigenvalue)}</td>` +
+      `<td>${m.frequency_hz.toFixed(4)}</td><td>${fixed(m.damping_ratio, 4)}</td><td>${times}</td><td>${phasors(m.eigenvector)}</td></tr>`;
+  });
+  $("modes-table").innerHTML = head + rows.join("");
+}
+// Lean and steer of an eigenvector as arrows from the centre (phase
+// counter-clockwise), the longer one reaching the edge.
+function phasors(v) {
+  const parts = [["lean", "#1f3b73"], ["steer", "#e07b00"]];
+  const big = Math.max(...parts.map(([k]) => v[k].magnitude)) || 1;
+  const arrows = parts.map(([k, colour]) => {
+    const r = (26 * v[k].magnitude) / big, a = (v[k].phase_deg * Math.PI) / 180;
+    const x = 32 + r * Math.cos(a), y = 32 - r * Math.sin(a);
+    return `<line x1="32" y1="32" x2="${x.toFixed(2)}" y2="${y.toFixed(2)}" stroke="${colour}" stroke-width="2.5"/>` +
+      `<circle cx="${x.toFixed(2)}" cy="${y.toFixed(2)}" r="3" fill="${colour}"/>`;
+  });
+  const title = parts.map(([k]) => `${k} ${v[k].magnitude.toPrecision(4)} at ${v[k].phase_deg.toFixed(1)}°`).join(", ");
+  return `<svg viewBox="0 0 64 64" role="img" aria-label="${title}"><title>${title}</title>` +
+    `<circle cx="32" cy="32" r="27" fill="none" stroke="#dde"/>${arrows.join("")}</svg>`;
+}
+function drawModesPlot(over, chosen) {
+  const { g, w, h } = prepare($("modes-plot"));
+  const s = scale();
+  const { X, Y } = axes(g, w, h, 0, s.max, -10, 10, `speed [${over.units.speed}]`);
+  g.strokeStyle = "#bbb";
+  g.beginPath(); g.moveTo(X(0), Y(0)); g.lineTo(X(s.max), Y(0)); g.stroke();
+  for (const { speed, modes } of over.speeds) {
+    for (const m of modes) {
+      const colour = MODE_COLOURS[m.mode] || "#777";
+      const { re, im } = m.eigenvalue;
+      g.fillStyle = colour;
+      if (re >= -10 && re <= 10) g.fillRect(X(speed) - 1.5, Y(re) - 1.5, 3, 3);
+      g.strokeStyle = colour;
+      if (im > 0 && im <= 10) g.strokeRect(X(speed) - 1.5, Y(im) - 1.5, 3, 3);
+    }
+  }
+  if (chosen >= 0 && chosen <= s.max) {
+    g.strokeStyle = "#b7410e";
+    g.beginPath(); g.moveTo(X(chosen), Y(10)); g.lineTo(X(chosen), Y(-10)); g.stroke();
+  }
+}
+$("modes-speed").addEventListener("input", () => {
+  const v = Number($("modes-speed").value);
+  if (Number.isFinite(v)) $("modes-slider").value = String(v);
+  refreshModes(performance.now(), false);
+});
+$("modes-slider").addEventListener("input", () => {
+  $("modes-speed").value = $("modes-slider").value;
+  refreshModes(performance.now(), false);
+});
+
+const RESPONSE_CONTROLS = {
+  speed: () => "response-speed",
+  frequencies: () => "response-frequencies",
+  duration: () => "sim-duration",
+  // A torque starting after the end of the simulation is the duration's fault.
+  input: (line) => (line.includes("outside") ? "sim-duration" : "sim-amplitude"),
+};
+async function refreshResponse(started) {
+  const speed = readNumber("response-speed", "speed");
+  const amplitude = readNumber("sim-amplitude", "amplitude");
+  const duration = readNumber("sim-duration", "duration");
+  if (speed === null) return;
+  markControl("response-frequencies", "");
+  const seq = ++state.responseSequence;
+  const input = $("response-input").value, output = $("response-output").value;
+  const base = { design: state.design, speed, name: state.name };
+  const torque = $("sim-shape").value === "pulse" ? `${input}=pulse:${amplitude}:0.1:0.3` : `${input}=step:${amplitude}:0.1`;
+  const asks = [post("/api/response", { ...base, input, output, frequencies: $("response-frequencies").value.trim() })];
+  if (amplitude !== null && duration !== null) asks.push(post("/api/simulate", { ...base, duration, samples: 501, input: torque }));
+  const [response, simulation] = await Promise.allSettled(asks);
+  if (seq !== state.responseSequence) return;
+  $("response-status").textContent = "";
+  if (response.status === "fulfilled") {
+    drawBode(response.value);
+    listRoots(response.value);
+    window.studio.responses += 1;
+    window.studio.lastResponseMs = performance.now() - started;
+  } else {
+    routeError(response.reason.message, RESPONSE_CONTROLS, "response-status");
+  }
+  if (simulation && simulation.status === "fulfilled") {
+    drawSimulation(simulation.value);
+    window.studio.simulations += 1;
+  } else if (simulation) {
+    routeError(simulation.reason.message, RESPONSE_CONTROLS, "response-status");
+  }
+}
+for (const id of ["response-input", "response-output", "sim-shape"]) $(id).addEventListener("change", () => refreshResponse(performance.now()));
+for (const id of ["response-speed", "response-frequencies", "sim-amplitude", "sim-duration"]) $(id).addEventListener("input", () => refreshResponse(performance.now()));
+
+// Frequency (log) against `values`, with decades marked and W at the weave frequency.
+function logPlot(canvas, points, key, label, weave) {
+  const { g, w, h } = prepare(canvas);
+  const f0 = points[0].frequency_hz, f1 = points[points.length - 1].frequency_hz;
+  const ys = points.map((p) => p[key]).filter(Number.isFinite);
+  let lo = Math.min(...ys), hi = Math.max(...ys);
+  if (!(hi > lo)) { lo -= 1; hi += 1; }
+  const pad = { l: 42, r: 8, t: 8, b: 24 };
+  const X = (f) => pad.l + (Math.log10(f / f0) / Math.log10(f1 / f0)) * (w - pad.l - pad.r);
+  const Y = (y) => h - pad.b - ((y - lo) / (hi - lo)) * (h - pad.t - pad.b);
+  g.fillStyle = "#333";
+  const step = niceStep((hi - lo) / 5);
+  for (let y = Math.ceil(lo / step) * step; y <= hi; y += step) {
+    g.strokeStyle = "#eee";
+    g.beginPath(); g.moveTo(pad.l, Y(y)); g.lineTo(w - pad.r, Y(y)); g.stroke();
+    g.fillText(String(+y.toFixed(6)), 2, Y(y) + 4);
+  }
+  for (let d = Math.ceil(Math.log10(f0) - 1e-9); d <= Math.log10(f1) + 1e-9; d += 1) {
+    const x = X(10 ** d);
+    g.strokeStyle = "#eee";
+    g.beginPath(); g.moveTo(x, pad.t); g.lineTo(x, h - pad.b); g.stroke();
+    g.fillText(String(+(10 ** d).toPrecision(1)), x - 6, h - pad.b + 12);
+  }
+  g.fillText(label, w - 6 * label.length, h - 3);
+  g.strokeStyle = "#1f3b73";
+  g.lineWidth = 1.5;
+  g.beginPath();
+  points.forEach((p, k) => (k ? g.lineTo : g.moveTo).call(g, X(p.frequency_hz), Y(p[key])));
+  g.stroke();
+  g.lineWidth = 1;
+  if (weave !== null && weave >= f0 && weave <= f1) {
+    g.strokeStyle = "#b7410e";
+    g.beginPath(); g.moveTo(X(weave), pad.t); g.lineTo(X(weave), h - pad.b); g.stroke();
+    g.fillStyle = "#b7410e";
+    g.fillText(`W ${weave.toFixed(3)} Hz`, X(weave) + 3, pad.t + 10);
+  }
+}
+function drawBode(r) {
+  logPlot($("bode-magnitude"), r.bode, "magnitude_db", "|G| [dB] against f [Hz]", r.weave_frequency_hz);
+  logPlot($("bode-phase"), r.bode, "phase_deg", "phase [deg]", r.weave_frequency_hz);
+}
+function listRoots(r) {
+  const same = (a, b) => a.re === b.re && a.im === b.im;
+  const items = [
+    `<li>${r.input} to ${r.output} at ${r.speed} ${r.units.speed}; dc gain ${r.dc_gain === null ? "infinite (a pole at zero)" : r.dc_gain.toPrecision(6)}; ` +
+      `weave ${r.weave_frequency_hz === null ? "not oscillatory here" : r.weave_frequency_hz.toFixed(4) + " Hz"}</li>`,
+    ...r.poles.map((z) => `<li>pole ${complexText(z)}</li>`),
+    ...(r.zeros.length ? [] : ["<li>no zeros</li>"]),
+    ...r.zeros.map((z) => r.right_half_plane_zeros.some((q) => same(q, z))
+      ? `<li class="rhp">zero ${complexText(z)}: right half plane, non-minimum phase (the response first goes the wrong way)</li>`
+      : `<li>zero ${complexText(z)}</li>`),
+  ];
+  $("response-roots").innerHTML = items.join("");
+}
+function drawSimulation(sim) {
+  const run = sim.runs[0];
+  const { g, w, h } = prepare($("sim-plot"));
+  const ys = [...run.lean, ...run.steer];
+  let lo = Math.min(...ys), hi = Math.max(...ys);
+  if (!(hi > lo)) { lo -= 1; hi += 1; }
+  const t1 = run.time[run.time.length - 1];
+  const { X, Y } = axes(g, w, h, 0, t1, lo, hi, "time [s]");
+  for (const [key, colour] of [["lean", "#1f3b73"], ["steer", "#e07b00"]]) {
+    g.strokeStyle = colour;
+    g.lineWidth = 1.5;
+    g.beginPath();
+    run.time.forEach((t, k) => (k ? g.lineTo : g.moveTo).call(g, X(t), Y(run[key][k])));
+    g.stroke();
+  }
+  g.lineWidth = 1;
+}
+
 // ---- the address ----
 function saveAddress() {
   const params = new URLSearchParams({ design: JSON.stringify(state.design), name: state.name });
+  if (state.tab !== "design") params.set("tab", state.tab);
   history.replaceState(null, "", `?${params}`);
 }
 function fromAddress() {
@@ -545,5 +820,7 @@ $("compare-go").addEventListener("click", async () => {
   fillStart();
   const [design, name, status] = fromAddress();
   if (entry(name)) $("start").value = name;
+  const tab = new URLSearchParams(location.search).get("tab");
+  if (TABS.includes(tab)) selectTab(tab, false);
   loadDesign(design, name, status);
 })();

@@ -1,10 +1,13 @@
 //! The studio's page in a real headless Chromium (chromedriver, WebDriver):
 //! a preset's weave speed, an edit that changes the stable range, a bad
 //! value marked while the plot stays, the map tab and a click on a cell, an
-//! uploaded file, the keyboard, no request off 127.0.0.1, and no sideways
+//! uploaded file, the modes tab against the Rust API's modes, the response
+//! tab's Bode plot and right-half-plane zeros, the lean-feedback gain
+//! moving the stable range, the keyboard, no request off 127.0.0.1, and no sideways
 //! scrolling at 1280 and 390 px (screenshots in `target/studio-screenshots/`).
-//! It prints the measured times: an edit to the redrawn plot (1000 speeds)
-//! and a 200 x 200 map from the click to the picture.
+//! It prints the measured times: an edit to the redrawn plot (1000 speeds),
+//! an edit to the redrawn modes, and a 200 x 200 map from the click to the
+//! picture.
 //!
 //! The expected speeds are BicycleParameters 1.5.2's (see `tests/api.rs`).
 //! Without Chromium the test says so and passes, unless
@@ -125,6 +128,154 @@ async fn design_tab(b: &Browser) {
     );
 }
 
+async fn click(b: &Browser, id: &str) {
+    b.client
+        .find(Locator::Id(id))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+}
+
+async fn counter(b: &Browser, name: &str) -> u64 {
+    b.eval(&format!("return window.studio.{name}"), vec![])
+        .await
+        .as_u64()
+        .unwrap()
+}
+
+/// The numbers in a text, in order (`-0.7753 + 4.4649i` gives both parts).
+fn numbers(text: &str) -> Vec<f64> {
+    let signed = text.replace('−', "-").replace("+ ", "+").replace("- ", "-");
+    signed
+        .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-' || c == '+'))
+        .filter_map(|w| w.parse().ok())
+        .collect()
+}
+
+/// The modes tab at the benchmark's 5 m/s against `whipple modes --speed 5`
+/// through the Rust API, then the time from an edited field to the
+/// redrawn modes (table and named eigenvalues over 201 speeds).
+async fn modes_tab(b: &Browser) {
+    let before = counter(b, "modesRedraws").await;
+    click(b, "tab-modes").await;
+    b.until(&format!("return window.studio.modesRedraws > {before}"), WAIT)
+        .await;
+    let m = whipple_report::motion::Motion::new(whipple_report::Source::preset("benchmark").unwrap());
+    let want = m.modes("--speed", &[5.0]).unwrap();
+    for mode in &want[0].modes {
+        let name = mode.name.name();
+        let row: Value = b.eval("return [...document.querySelectorAll('#modes-table tr')].filter(r => r.dataset.mode === arguments[0]).map(r => [...r.cells].map(c => c.textContent))", vec![json!(name)]).await;
+        let cells = row[0]
+            .as_array()
+            .unwrap_or_else(|| panic!("no row for {name}: {row}"));
+        let z = numbers(cells[1].as_str().unwrap());
+        let (re, im) = (mode.eigenvalue.re, mode.eigenvalue.im);
+        let im_shown = row.as_array().unwrap().iter().any(|r| {
+            let z = numbers(r[1].as_str().unwrap());
+            (z[1] - im).abs() < 6e-5
+        });
+        assert!(
+            (z[0] - re).abs() < 6e-5 && im_shown,
+            "{name}: page {cells:?}, CLI {re} {im}"
+        );
+        let f = numbers(cells[2].as_str().unwrap())[0];
+        assert!((f - mode.frequency_hz).abs() < 6e-5, "{name} frequency {f}");
+    }
+    assert!(text(b, "modes-status").await.contains("at 5 m/s"));
+    let phasors = b
+        .eval(
+            "return document.querySelectorAll('#modes-table svg line').length",
+            vec![],
+        )
+        .await;
+    assert_eq!(
+        phasors,
+        json!(2 * want[0].modes.len()),
+        "a lean and a steer arrow a mode"
+    );
+    // An edit beside the modes tab redraws it, timed in the page.
+    let mut times = Vec::new();
+    for k in 0..20 {
+        let before = counter(b, "modesRedraws").await;
+        let script = "const i = document.getElementById('field-c'); i.value = arguments[0]; i.dispatchEvent(new Event('input'));";
+        b.eval(script, vec![json!(if k % 2 == 0 { "0.07" } else { "0.08" })])
+            .await;
+        let wait = format!("return window.studio.modesRedraws > {before} && window.studio.lastModesMs");
+        times.push(b.until(&wait, WAIT).await.as_f64().unwrap());
+    }
+    eprintln!(
+        "studio: edit to redrawn modes (table, 201 named speeds): median {:.1} ms, max {:.1} ms over {} edits",
+        median(times.clone()),
+        times.iter().copied().fold(0.0, f64::max),
+        times.len()
+    );
+    // A bad speed is marked; the table stays.
+    let table = text(b, "modes-table").await;
+    let speed = b.client.find(Locator::Id("modes-speed")).await.unwrap();
+    speed.clear().await.unwrap();
+    speed.send_keys("fast").await.unwrap();
+    let reason = b.until("return document.querySelector('.control.bad[data-control=\"modes-speed\"] .reason')?.textContent", WAIT).await;
+    assert!(reason.as_str().unwrap().starts_with("speed:"), "{reason}");
+    assert_eq!(text(b, "modes-table").await, table);
+    speed.clear().await.unwrap();
+    speed.send_keys("5").await.unwrap();
+    b.until("return !document.querySelector('.control.bad')", WAIT)
+        .await;
+}
+
+/// The response tab: the Bode plot drawn, the right-half-plane zero of
+/// steer torque to steer flagged exactly when `whipple response` says so.
+async fn response_tab(b: &Browser) {
+    let before = counter(b, "responses").await;
+    click(b, "tab-response").await;
+    b.until(
+        &format!("return window.studio.responses > {before} && window.studio.simulations > 0"),
+        WAIT,
+    )
+    .await;
+    let blank = b.eval("const c = document.createElement('canvas'); const p = document.getElementById('bode-magnitude'); c.width = p.width; c.height = p.height; return c.toDataURL() === p.toDataURL()", vec![]).await;
+    assert_eq!(blank, json!(false), "the Bode plot is drawn");
+    let m = whipple_report::motion::Motion::new(whipple_report::Source::preset("benchmark").unwrap());
+    let freqs = whipple_dynamics::spec::frequencies(whipple_dynamics::spec::DEFAULT_FREQUENCIES).unwrap();
+    for output in ["lean", "steer"] {
+        let before = counter(b, "responses").await;
+        b.eval("const s = document.getElementById('response-output'); s.value = arguments[0]; s.dispatchEvent(new Event('change'));", vec![json!(output)]).await;
+        b.until(&format!("return window.studio.responses > {before}"), WAIT)
+            .await;
+        let o = whipple_dynamics::spec::output(output).unwrap();
+        let r = m
+            .response(5.0, whipple_dynamics::response::Input::SteerTorque, o, &freqs)
+            .unwrap();
+        let flagged = b
+            .eval(
+                "return document.querySelectorAll('#response-roots .rhp').length",
+                vec![],
+            )
+            .await;
+        assert_eq!(
+            flagged,
+            json!(r.transfer.right_half_plane_zeros().len()),
+            "{output}"
+        );
+        let roots = text(b, "response-roots").await;
+        let weave = format!("{:.4} Hz", r.weave_hz.unwrap());
+        assert!(roots.contains(&weave), "{roots} lacks {weave}");
+    }
+}
+
+/// The lean-feedback gain k_chi, edited in the form, moves the stable range.
+async fn lean_feedback(b: &Browser) {
+    click(b, "tab-design").await;
+    let stable = text(b, "stable-range").await;
+    edit(b, "k_chi", "2").await;
+    let changed = text(b, "stable-range").await;
+    assert_ne!(changed, stable, "k_chi = 2 N m/rad");
+    edit(b, "k_chi", "").await;
+    assert_eq!(text(b, "stable-range").await, stable);
+}
+
 async fn map_tab(b: &Browser) {
     b.client
         .find(Locator::Id("tab-map"))
@@ -238,7 +389,7 @@ async fn upload(b: &Browser, dir: &Path) {
 async fn keyboard_and_compare(b: &Browser) {
     let tab = b.client.find(Locator::Id("tab-design")).await.unwrap();
     tab.send_keys(&char::from(Key::Right).to_string()).await.unwrap();
-    b.until("return document.getElementById('tab-map').getAttribute('aria-selected') === 'true' && document.activeElement.id === 'tab-map'", WAIT).await;
+    b.until("return document.getElementById('tab-modes').getAttribute('aria-selected') === 'true' && document.activeElement.id === 'tab-modes'", WAIT).await;
     b.client
         .find(Locator::Id("tab-compare"))
         .await
@@ -275,7 +426,7 @@ async fn layout(b: &Browser, dir: &Path) {
             .eval("return document.documentElement.clientWidth", vec![])
             .await;
         assert_eq!(laid_out, json!(width), "the page is laid out at {width} px");
-        for tab in ["design", "map", "compare"] {
+        for tab in ["design", "modes", "response", "map", "compare"] {
             b.client
                 .find(Locator::Id(&format!("tab-{tab}")))
                 .await
@@ -284,6 +435,8 @@ async fn layout(b: &Browser, dir: &Path) {
                 .await
                 .unwrap();
             let go = match tab {
+                "modes" => Some(("tab-modes", "window.studio.modesRedraws")),
+                "response" => Some(("tab-response", "window.studio.responses")),
                 "map" => Some(("map-go", "window.studio.maps")),
                 "compare" => Some(("compare-go", "window.studio.compares")),
                 _ => None,
@@ -326,6 +479,9 @@ async fn the_studio_works_in_chromium() {
         .unwrap();
     b.until("return window.studio && window.studio.redraws > 0", WAIT)
         .await;
+    modes_tab(&b).await;
+    response_tab(&b).await;
+    lean_feedback(&b).await;
     design_tab(&b).await;
     map_tab(&b).await;
     upload(&b, &dir).await;

@@ -154,16 +154,12 @@ fn numbers(text: &str) -> Vec<f64> {
         .collect()
 }
 
-/// The modes tab at the benchmark's 5 m/s against `whipple modes --speed 5`
-/// through the Rust API, then the time from an edited field to the
-/// redrawn modes (table and named eigenvalues over 201 speeds).
-async fn modes_tab(b: &Browser) {
-    let before = counter(b, "modesRedraws").await;
-    click(b, "tab-modes").await;
-    b.until(&format!("return window.studio.modesRedraws > {before}"), WAIT)
-        .await;
-    let m = whipple_report::motion::Motion::new(whipple_report::Source::preset("benchmark").unwrap());
-    let want = m.modes("--speed", &[5.0]).unwrap();
+/// The modes table shows what `whipple modes --preset PRESET --speed SPEED`
+/// computes (through the Rust API): each mode's eigenvalue and frequency,
+/// and two phasor arrows a mode.
+async fn modes_table(b: &Browser, preset: &str, speed: f64, unit: &str) {
+    let m = whipple_report::motion::Motion::new(whipple_report::Source::preset(preset).unwrap());
+    let want = m.modes("--speed", &[speed]).unwrap();
     for mode in &want[0].modes {
         let name = mode.name.name();
         let row: Value = b.eval("return [...document.querySelectorAll('#modes-table tr')].filter(r => r.dataset.mode === arguments[0]).map(r => [...r.cells].map(c => c.textContent))", vec![json!(name)]).await;
@@ -183,7 +179,8 @@ async fn modes_tab(b: &Browser) {
         let f = numbers(cells[2].as_str().unwrap())[0];
         assert!((f - mode.frequency_hz).abs() < 6e-5, "{name} frequency {f}");
     }
-    assert!(text(b, "modes-status").await.contains("at 5 m/s"));
+    let status = text(b, "modes-status").await;
+    assert!(status.contains(&format!("at {speed} {unit}")), "{status}");
     let phasors = b
         .eval(
             "return document.querySelectorAll('#modes-table svg line').length",
@@ -195,6 +192,17 @@ async fn modes_tab(b: &Browser) {
         json!(2 * want[0].modes.len()),
         "a lean and a steer arrow a mode"
     );
+}
+
+/// The modes tab at the benchmark's 5 m/s against `whipple modes --speed 5`
+/// through the Rust API, then the time from an edited field to the
+/// redrawn modes (table and named eigenvalues over 201 speeds).
+async fn modes_tab(b: &Browser) {
+    let before = counter(b, "modesRedraws").await;
+    click(b, "tab-modes").await;
+    b.until(&format!("return window.studio.modesRedraws > {before}"), WAIT)
+        .await;
+    modes_table(b, "benchmark", 5.0, "m/s").await;
     // An edit beside the modes tab redraws it, timed in the page.
     let mut times = Vec::new();
     for k in 0..20 {
@@ -419,6 +427,24 @@ async fn keyboard_and_compare(b: &Browser) {
     );
 }
 
+/// A link to a tab of a preset in the thesis's units: its modes in mph.
+async fn thesis_units_on_the_modes_tab(b: &Browser, addr: std::net::SocketAddr) {
+    b.client
+        .goto(&format!("http://{addr}/?preset=schwinn-varsity&tab=modes"))
+        .await
+        .unwrap();
+    b.until("return window.studio && window.studio.modesRedraws > 0", WAIT)
+        .await;
+    let selected = b
+        .eval(
+            "return document.getElementById('tab-modes').getAttribute('aria-selected')",
+            vec![],
+        )
+        .await;
+    assert_eq!(selected, json!("true"));
+    modes_table(b, "schwinn-varsity", 12.0, "mph").await;
+}
+
 async fn layout(b: &Browser, dir: &Path) {
     for width in [1280u32, 390] {
         b.viewport(width, 900).await;
@@ -486,6 +512,7 @@ async fn the_studio_works_in_chromium() {
     map_tab(&b).await;
     upload(&b, &dir).await;
     keyboard_and_compare(&b).await;
+    thesis_units_on_the_modes_tab(&b, addr).await;
     layout(&b, &dir).await;
     let foreign = b.eval("return performance.getEntries().map(e => e.name).filter(n => /^[a-z]+:/.test(n) && !n.startsWith(location.origin + '/') && !n.startsWith('blob:' + location.origin))", vec![]).await;
     assert_eq!(foreign, json!([]), "requests off 127.0.0.1");

@@ -17,6 +17,7 @@ const state = {
   tab: "design",
   units: null, // the unit system the dynamics' speed inputs are in
   modesSequence: 0,
+  plotsStale: false, // the design tab's plots wait for its next analysis
   modesSweep: null, // the last named eigenvalues over the speeds
   responseSequence: 0,
   map: null,
@@ -57,6 +58,7 @@ function selectTab(name, focus) {
   if (name === "map") fillMapForm();
   if (name === "compare") fillCompareSlots();
   if (state.design) {
+    if (name === "design" && state.plotsStale) analyse();
     refreshMotion(performance.now());
     saveAddress();
   }
@@ -152,17 +154,22 @@ async function analyse() {
   window.studio.settled = false;
   const started = state.pendingSince ?? performance.now();
   refreshMotion(started);
+  // Beside the modes or responses only the numbers show: no speeds to plot.
+  const plots = state.tab === "design";
   try {
-    const report = await post("/api/analyse", { design: state.design, speeds: SPEEDS, name: state.name });
+    const report = await post("/api/analyse", { design: state.design, speeds: plots ? SPEEDS : [], name: state.name });
     if (seq !== state.sequence) return; // a newer edit is on its way
-    state.report = report;
     clearMarks();
     $("analysis-error").textContent = "";
     showWarnings(report.warnings);
     showNumbers(report);
-    drawPlot($("plot"), [{ report, colour: null }]);
-    drawSide(report.side_view, state.design.units);
-    drawCriteria(report.criteria, report);
+    state.plotsStale = !plots;
+    if (plots) {
+      state.report = report;
+      drawPlot($("plot"), [{ report, colour: null }]);
+      drawSide(report.side_view, state.design.units);
+      drawCriteria(report.criteria, report);
+    }
     saveAddress();
     window.studio.redraws += 1;
     window.studio.lastRedrawMs = performance.now() - started;
@@ -366,8 +373,8 @@ function drawSide(s, units) {
 // Speeds are in the design's table units, as on the command line: m/s for
 // SI, mph for the thesis's units. These are the inputs' ranges, not results.
 const SPEED_SCALES = {
-  si: { unit: "m/s", max: 10, step: 0.05, start: 5, torque: "N m", angle: "rad" },
-  thesis: { unit: "mph", max: 25, step: 0.1, start: 12, torque: "lbm in^2/s^2", angle: "deg" },
+  si: { unit: "m/s", max: 10, step: 0.05, start: 5, torque: "N m", amplitude: 1, angle: "rad" },
+  thesis: { unit: "mph", max: 25, step: 0.1, start: 12, torque: "lbm in^2/s^2", amplitude: 3400, angle: "deg" },
 };
 const SWEEP = 201; // speeds of the named eigenvalues' plot
 const MODE_COLOURS = { weave: "#1f77b4", capsize: "#d62728", castor: "#2ca02c", unnamed: "#777" };
@@ -381,6 +388,7 @@ function syncUnits() {
   if (state.units === state.design.units) return;
   state.units = state.design.units;
   for (const id of ["modes-speed", "response-speed"]) $(id).value = String(s.start);
+  $("sim-amplitude").value = String(s.amplitude);
   Object.assign($("modes-slider"), { max: s.max, step: s.step, value: s.start });
   for (const [cls, text] of [["speed-unit", s.unit], ["torque-unit", s.torque], ["angle-unit", s.angle]]) {
     for (const e of document.getElementsByClassName(cls)) e.textContent = text;

@@ -276,6 +276,8 @@ async fn response_tab(b: &Browser) {
 /// The lean-feedback gain k_chi, edited in the form, moves the stable range.
 async fn lean_feedback(b: &Browser) {
     click(b, "tab-design").await;
+    // Back on the design tab, its plots are redrawn first.
+    b.until("return window.studio.settled", WAIT).await;
     let stable = text(b, "stable-range").await;
     edit(b, "k_chi", "2").await;
     let changed = text(b, "stable-range").await;

@@ -239,7 +239,7 @@ function axes(g, w, h, x0, x1, y0, y1, xLabel) {
   g.stroke();
   const xStep = niceStep((x1 - x0) / 10);
   for (let x = Math.ceil(x0 / xStep) * xStep; x <= x1; x += xStep) g.fillText(String(+x.toFixed(6)), X(x) - 3, h - pad.b + 12);
-  g.fillText(xLabel, w - 6 * xLabel.length, h - 3);
+  g.fillText(xLabel, w - g.measureText(xLabel).width - 4, h - 3);
   const step = niceStep((y1 - y0) / 6);
   for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
     g.fillText(String(+y.toFixed(6)), 2, Y(y) + 4);
@@ -458,12 +458,18 @@ const fixed = (v, n) => (v === null ? "–" : v.toFixed(n));
 function complexText(z) {
   return `${z.re.toFixed(4)} ${z.im < 0 ? "−" : "+"} ${Math.abs(z.im).toFixed(4)}i`;
 }
+// The parts on lines of their own when the column is narrow, never a number split.
+function complexCell(z) {
+  const [re, im] = complexText(z).split(/ (?=[+−])/);
+  return `<span class="whole">${re}</span> <span class="whole">${im}</span>`;
+}
 function drawModesTable(at) {
-  const head = "<tr><th>mode</th><th>eigenvalue [1/s]</th><th>f [Hz]</th><th>damping ratio</th><th>time to half / double [s]</th><th>lean, steer</th></tr>";
+  const head = "<tr><th>mode</th><th>eigenvalue [1/s]</th><th>f [Hz]</th><th><abbr title=\"damping ratio\">ζ</abbr></th>" +
+    "<th><abbr title=\"time to half (½) or to double (×2)\">t½, t×2</abbr> [s]</th><th>lean, steer</th></tr>";
   const rows = at.modes.map((m) => {
     const times = m.time_to_half !== null ? `½ ${fixed(m.time_to_half, 3)}` : m.time_to_double !== null ? `×2 ${fixed(m.time_to_double, 3)}` : "–";
-    return `<tr data-mode="${m.mode}"><td><span class="swatch ${m.mode}">${m.mode}</span></td><td>${complexText(m.eigenvalue)}</td>` +
-      `<td>${m.frequency_hz.toFixed(4)}</td><td>${fixed(m.damping_ratio, 4)}</td><td>${times}</td><td>${phasors(m.eigenvector)}</td></tr>`;
+    return `<tr data-mode="${m.mode}"><td><span class="swatch ${m.mode}">${m.mode}</span></td><td>${complexCell(m.eigenvalue)}</td>` +
+      `<td>${m.frequency_hz.toFixed(4)}</td><td>${fixed(m.damping_ratio, 3)}</td><td>${times}</td><td>${phasors(m.eigenvector)}</td></tr>`;
   });
   $("modes-table").innerHTML = head + rows.join("");
 }
@@ -576,7 +582,7 @@ function logPlot(canvas, points, key, label, weave) {
     g.beginPath(); g.moveTo(x, pad.t); g.lineTo(x, h - pad.b); g.stroke();
     g.fillText(String(+(10 ** d).toPrecision(1)), x - 6, h - pad.b + 12);
   }
-  g.fillText(label, w - 6 * label.length, h - 3);
+  g.fillText(label, w - g.measureText(label).width - 4, h - 3);
   g.strokeStyle = "#1f3b73";
   g.lineWidth = 1.5;
   g.beginPath();

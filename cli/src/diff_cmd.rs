@@ -1,7 +1,8 @@
 //! `whipple diff`: a published model against the derivation, term by term.
 //! Exit code 0 when everything agrees, 1 when something differs (by the
 //! comparison, or as reported where the printed form is unavailable), 2 for
-//! a bad (or unreadable) file.
+//! a bad (or unreadable) file or a malformed command line, 3 when the
+//! report cannot be written (a full disk is not a bad file).
 
 use crate::{output, CliError, DiffFormat};
 use clap::Args;
@@ -29,6 +30,8 @@ const AGREES: u8 = 0;
 const DIFFERS: u8 = 1;
 /// The exit code for a bad or unreadable file.
 pub const BAD_FILE: u8 = 2;
+/// The exit code when the report cannot be written.
+pub const WRITE_FAILED: u8 = 3;
 
 /// Runs the command and returns its exit code; an error only when the
 /// output cannot be written.

@@ -120,7 +120,7 @@ enum Command {
         plot: Option<PathBuf>,
     },
     /// Compare a published model (a TOML file) with the derivation, term by
-    /// term; exit code 0 agrees, 1 differs, 2 bad file. `--all` runs every
+    /// term; exit code 0 agrees, 1 differs, 2 bad file, 3 failed write. `--all` runs every
     /// shipped model in published/.
     Diff(diff_cmd::DiffArgs),
     /// The benchmark's canonical form M, C1, K0, K2 (roll, steer; C0 and K1
@@ -214,10 +214,15 @@ fn main() -> ExitCode {
     };
     output::set_force(cli.force);
     match cli.command {
-        // diff has its own exit codes: 0 agrees, 1 differs, 2 bad file.
+        // diff has its own exit codes: 0 agrees, 1 differs, 2 bad file, 3 failed write.
         Command::Diff(args) => match diff_cmd::run(&args) {
             Ok(code) => ExitCode::from(code),
             Err(CliError::Closed) => ExitCode::from(EXIT_CLOSED),
+            // A failed write is not the file's fault: its own code, not 2.
+            Err(e @ CliError::Io(_)) => {
+                output::diagnostic(&e.to_string());
+                ExitCode::from(diff_cmd::WRITE_FAILED)
+            }
             Err(e) => {
                 output::diagnostic(&e.to_string());
                 ExitCode::from(diff_cmd::BAD_FILE)

@@ -184,14 +184,16 @@ fn bad_files_exit_2_with_a_position() {
     let err = String::from_utf8_lossy(&out.stderr);
     let line = meijaard.lines().position(|l| l.starts_with("K0_dd = ")).unwrap() + 1;
     assert!(
-        err.contains(&format!("huge.toml:{line}:9: too large to compare")),
+        err.contains(&format!("huge.toml:{line}:9: K0_dd: too large to compare")),
         "{err}"
     );
     // Definitions that each use the two before them are bounded once each
     // (bounding them afresh at every use took exponential time).
+    // (Each a product, so the degrees grow as Fibonacci numbers: a sum
+    // would be a multiple of c, one term however long the chain.)
     let mut chain = String::from("[definitions]\nd0 = \"c\"\nd1 = \"c\"\n");
     for k in 2..40 {
-        chain += &format!("d{k} = \"d{} + d{}\"\n", k - 1, k - 2);
+        chain += &format!("d{k} = \"d{}*d{}/c + c\"\n", k - 1, k - 2);
     }
     let fib = dir.join("fib.toml");
     let with = text
@@ -225,4 +227,67 @@ fn an_endless_or_huge_file_is_refused_after_reading_past_the_cap() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("larger than 1024 KiB"));
     std::fs::remove_file(&path).unwrap();
+}
+
+/// Runs `whipple diff file` under a 2 GB address-space limit and a 20 s
+/// timeout (by the shell's `ulimit` and coreutils' `timeout`).
+fn diff_bounded(file: &std::path::Path) -> std::process::Output {
+    let script = format!(
+        "ulimit -v 2000000; exec timeout 20 {} diff {}",
+        env!("CARGO_BIN_EXE_whipple"),
+        file.display()
+    );
+    Command::new("sh").args(["-c", &script]).output().unwrap()
+}
+
+#[test]
+fn any_accepted_file_is_compared_in_bounded_memory() {
+    let dir = std::env::temp_dir().join(format!("whipple-diff-memory-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(published("carvallo-1901.toml")).unwrap();
+    let line = text.lines().position(|l| l == "L2 = \"0\"").unwrap() + 1;
+    let huge = [
+        ("power", "(h_r + l_r + c_w)^400".to_owned()),
+        (
+            "nested",
+            format!("{}h_r{}", "(".repeat(100_000), ")".repeat(100_000)),
+        ),
+        (
+            "product",
+            (1..65_000)
+                .map(|k| format!("(h_r+{k}*l_r)"))
+                .collect::<Vec<_>>()
+                .join("*"),
+        ),
+    ];
+    for (name, expr) in huge {
+        let file = dir.join(format!("{name}.toml"));
+        std::fs::write(&file, text.replace("L2 = \"0\"", &format!("L2 = \"{expr}\""))).unwrap();
+        assert!(std::fs::metadata(&file).unwrap().len() < 1 << 20);
+        let out = diff_bounded(&file);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert_eq!(err.lines().count(), 1, "{name}: {err}");
+        let at = format!("{name}.toml:{line}:");
+        assert!(err.contains(&at), "{name}: {err}");
+        assert!(
+            err.contains("too large to compare") || err.contains("nesting at most"),
+            "{name}: {err}"
+        );
+    }
+    // A power that is large but realistic is compared (and differs: L2 is 0).
+    let file = dir.join("moderate.toml");
+    std::fs::write(
+        &file,
+        text.replace("L2 = \"0\"", "L2 = \"m_r*V*(h_r + l_r + c_w)^20/c_w^19\""),
+    )
+    .unwrap();
+    let out = diff_bounded(&file);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -502,3 +502,66 @@ fn huge_option_values_print_in_exponent_form_and_wording_is_plain() {
         r.stderr
     );
 }
+
+#[test]
+fn diff_reports_a_failed_write_apart_from_a_bad_file() {
+    let model = concat!(env!("CARGO_MANIFEST_DIR"), "/../published/carvallo-1901.toml");
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let r = run_to(&["diff", model], Stdio::from(full));
+    // 2 would say the file is bad; the file is fine, the disk is full.
+    assert_eq!(r.status.code(), Some(3), "{}", r.stderr);
+    assert_eq!(
+        r.stderr,
+        "whipple: cannot write output: No space left on device (os error 28)\n"
+    );
+}
+
+#[test]
+fn diff_errors_are_one_line_and_a_zero_weight_is_refused() {
+    let d = Dir::new("diff-messages");
+    let bad = d.file(
+        "bad.toml",
+        "format = \"whipple-published-model\"\nversion = 1\n[source\n",
+    );
+    exits_naming(
+        &["diff", &bad],
+        2,
+        "bad.toml:3:8: not valid TOML: invalid table header; expected",
+    );
+    let model = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../published/carvallo-1901.toml"
+    ))
+    .unwrap();
+    let lean = "equals = { lean = \"1\" }";
+    assert!(model.contains(lean));
+    let line = model.lines().position(|l| l == lean).unwrap() + 1;
+    for zero in ["0", "c_w - c_w"] {
+        let zero = d.file(
+            "zero.toml",
+            &model.replace(lean, &format!("equals = {{ lean = \"{zero}\" }}")),
+        );
+        exits_naming(
+            &["diff", &zero],
+            2,
+            &format!("zero.toml:{line}:19: the weight of lean is zero"),
+        );
+    }
+}
+
+#[test]
+fn a_deeply_nested_unknown_json_key_is_named_as_unknown() {
+    let d = Dir::new("deep-json");
+    let depth = 100_000;
+    for (open, close) in [("[", "]"), ("{\"a\":", "}")] {
+        let body = format!("{}1{}", open.repeat(depth), close.repeat(depth)).replace("[1]", "[]");
+        let mut json = String::from("{\"units\": \"si\", \"form\": \"benchmark\"");
+        for (k, v) in &Benchmark::published().to_set().values {
+            json += &format!(", \"{k}\": {v:?}");
+        }
+        let file = d.file("deep.json", &format!("{json}, \"x\": {body}}}"));
+        let line = fails_naming(&["stability", "--params", &file], "unknown field");
+        assert!(line.contains(": x") || line.contains(" x"), "{line}");
+        assert!(line.len() < 300, "{line}");
+    }
+}

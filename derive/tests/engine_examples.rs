@@ -256,12 +256,101 @@ fn expanded_size_bounds_share_common_denominators() {
     };
     // a + b over w: two terms above, one below.
     assert_eq!(terms("a/w + b/w"), 3.0);
-    // (a + b)^2 has three terms; the bound counts the four products.
-    assert_eq!(terms("(a + b)^2"), 5.0);
+    // (a + b)^2 has three terms (its support: the monomials of degree 2 in a, b).
+    assert_eq!(terms("(a + b)^2"), 4.0);
     // Different denominators multiply: (a y + b x)/(x y).
     assert_eq!(terms("a/x + b/y"), 3.0);
     // The highest power of a shared factor: (a (x + y) + b)/(x + y)^2.
     assert_eq!(terms("a/(x + y) + b/(x + y)^2"), 3.0 + 4.0);
     // An identity raised to the 16th: far too large to expand.
     assert!(terms("((a + b)/(c + d) + (c + d)/(a + b))^16") > 1e9);
+}
+
+/// The number of terms `text` expands to, and the bound's estimate of it.
+fn expanded_and_estimated(ctx: &mut Context, text: &str) -> (usize, f64) {
+    let e = ctx.parse(text).unwrap();
+    let estimate = ctx.expanded_size_bound(e, &|_| None).numerator;
+    let x = ctx.expand(e);
+    (ctx.terms(x).len(), estimate)
+}
+
+#[test]
+fn the_size_estimate_is_what_expansion_produces_for_powers_of_sums() {
+    let mut ctx = Context::new();
+    // (h + a + b)^k: every monomial of degree k in three atoms, C(k + 2, 2).
+    for k in [1, 2, 3, 7, 20, 40] {
+        let (actual, estimate) = expanded_and_estimated(&mut ctx, &format!("(h + a + b)^{k}"));
+        assert_eq!(actual, (k + 1) * (k + 2) / 2, "k = {k}");
+        assert_eq!(estimate, actual as f64, "k = {k}");
+    }
+    // The case of the issue, not expanded here: 80,601 terms, not 3^400.
+    let e = ctx.parse("(h + a + b)^400").unwrap();
+    assert_eq!(ctx.expanded_size_bound(e, &|_| None).numerator, 80_601.0);
+    // Mixed degrees: (1 + a + b)^k has every monomial of degree <= k.
+    for k in [2, 5, 11] {
+        let (actual, estimate) = expanded_and_estimated(&mut ctx, &format!("(1 + a + b)^{k}"));
+        assert_eq!(estimate, actual as f64, "k = {k}");
+    }
+    // A product of sums in distinct atoms: the product rule is exact.
+    let (actual, estimate) = expanded_and_estimated(&mut ctx, "(a + b)*(c + d + e)*(f + g)");
+    assert_eq!((actual, estimate), (12, 12.0));
+}
+
+#[test]
+fn the_size_estimate_bounds_random_expansions_from_above() {
+    // A deterministic stream of random polynomials: sums of products of
+    // powers of sums in a few atoms, with numbers.
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = |n: u64| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state % n
+    };
+    let atoms = ["a", "b", "c", "d"];
+    let mut ctx = Context::new();
+    for case in 0..300 {
+        let sum = |next: &mut dyn FnMut(u64) -> u64| -> String {
+            let n = 1 + next(3);
+            let terms: Vec<String> = (0..n)
+                .map(|_| match next(4) {
+                    0 => format!("{}", 1 + next(5)),
+                    _ => atoms[next(4) as usize].to_string(),
+                })
+                .collect();
+            format!("({})", terms.join(" + "))
+        };
+        let factors: Vec<String> = (0..1 + next(3))
+            .map(|_| format!("{}^{}", sum(&mut next), 1 + next(4)))
+            .collect();
+        let text = format!("{} + {}", factors.join("*"), sum(&mut next));
+        let (actual, estimate) = expanded_and_estimated(&mut ctx, &text);
+        assert!(
+            estimate >= actual as f64,
+            "case {case}: {text}: {estimate} < {actual}"
+        );
+        // Realistic, not only an upper bound: within a small factor.
+        assert!(
+            estimate <= 4.0 * actual.max(1) as f64 + 4.0,
+            "case {case}: {text}: {estimate} vs {actual}"
+        );
+    }
+}
+
+#[test]
+fn the_work_estimate_grows_as_repeated_squaring_does() {
+    let mut ctx = Context::new();
+    let work = |ctx: &mut Context, text: &str| {
+        let e = ctx.parse(text).unwrap();
+        ctx.expanded_size_bound(e, &|_| None).products
+    };
+    // Expansion starts from 1 and multiplies in (1 by a sum of n is n products).
+    // (a + b)^2: squaring the two terms (4), then 1 by the square's 3 terms.
+    assert_eq!(work(&mut ctx, "(a + b)^2"), 7.0);
+    // (a + b)^3: 1 by the base (2), squaring (4), the base by the square (2*3).
+    assert_eq!(work(&mut ctx, "(a + b)^3"), 12.0);
+    // A product of three sums: 1*2, 2*2, then the partial product's 4 by 2.
+    assert_eq!(work(&mut ctx, "(a + b)*(c + d)*(e + f)"), 14.0);
+    // The issue's (h + a + b)^400: few terms but 10^8 products or more.
+    assert!(work(&mut ctx, "(h + a + b)^400") > 1e8);
 }

@@ -210,7 +210,7 @@ impl Notation {
             }
         }
         let e = d.ctx.parse(src).map_err(|e| parse_error(m, text, &e))?;
-        bounded(m, text, d.ctx.expanded_size_bound(e, &|_| None).terms())?;
+        bounded(m, text, &d.ctx.expanded_size_bound(e, &|_| None))?;
         Ok(e)
     }
 
@@ -272,7 +272,7 @@ impl Notation {
             ));
         }
         let e = self.tc.parse(src).map_err(|e| parse_error(m, text, &e))?;
-        bounded(m, text, self.size_of(e).terms())?;
+        bounded(m, text, &self.size_of(e))?;
         Ok(e)
     }
 
@@ -682,21 +682,44 @@ fn culprit(text: &Text, ctx: &Context, err: &DimError) -> Option<usize> {
 
 /// Most terms an expression may have once expanded over a common
 /// denominator (by [`Context::expanded_size_bound`]): the shipped models'
-/// largest is under a thousand, one of 2.5e6 takes 0.6 s to compare, one of
-/// 4e8 four seconds, and beyond the comparison would not finish.
+/// largest is under a thousand.
 pub const MAX_EXPANDED_TERMS: f64 = 1e7;
 
-/// An error at `text` when an expression of `terms` expanded terms is too
-/// large to compare.
-fn bounded(m: &PublishedModel, text: &Text, terms: f64) -> Result<(), DiffError> {
-    if terms <= MAX_EXPANDED_TERMS {
-        return Ok(());
-    }
-    Err(m.file.error(
-        text.span.start,
+/// Most products of two terms expanding one expression may take (by
+/// [`Context::expanded_size_bound`]): expanding `(h + a + b)^50` takes
+/// 1.3e5 of them and 0.7 s, `(h + a + b)^100` 1.9e6 and 30 s (the big
+/// multinomial coefficients), and memory grows with them.
+pub const MAX_EXPANSION_PRODUCTS: f64 = 1e6;
+
+/// An error at `text` when the expression bounded by `size` is too large
+/// to compare, naming the item (the key on its line).
+fn bounded(m: &PublishedModel, text: &Text, size: &SizeBound) -> Result<(), DiffError> {
+    let terms = size.terms();
+    let why = if terms > MAX_EXPANDED_TERMS {
         format!(
-            "too large to compare: expanded over a common denominator (definitions included) it could have \
-             {terms:.1e} terms, and at most {MAX_EXPANDED_TERMS:.0e} are compared"
-        ),
-    ))
+            "expanded over a common denominator (definitions included) it could have {terms:.1e} terms, and at \
+             most {MAX_EXPANDED_TERMS:.0e} are compared"
+        )
+    } else if size.products > MAX_EXPANSION_PRODUCTS {
+        format!(
+            "expanding it (definitions included) takes about {:.1e} products of terms, and at most \
+             {MAX_EXPANSION_PRODUCTS:.0e} are done",
+            size.products
+        )
+    } else {
+        return Ok(());
+    };
+    let start = m.file.text[..text.span.start].rfind('\n').map_or(0, |k| k + 1);
+    let key = m.file.text[start..text.span.start]
+        .split('=')
+        .next()
+        .unwrap_or("")
+        .trim();
+    let item = match key.is_empty() {
+        true => String::new(),
+        false => format!("{key}: "),
+    };
+    Err(m
+        .file
+        .error(text.span.start, format!("{item}too large to compare: {why}")))
 }

@@ -791,7 +791,15 @@ impl PublishedModel {
         };
         let doc = ImDocument::parse(file.text.clone()).map_err(|e| {
             let at = e.span().map_or(0, |s| s.start);
-            let message = e.message().trim().to_owned();
+            // toml_edit's message spans lines ("invalid table header\nexpected ..."):
+            // one line, its parts joined.
+            let lines: Vec<&str> = e
+                .message()
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty())
+                .collect();
+            let message = lines.join("; ");
             file.error(at, format!("not valid TOML: {message}"))
         })?;
         let r = Reader { file: &file };

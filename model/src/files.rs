@@ -341,8 +341,14 @@ fn json_value(parsed: Result<serde_json::Value, serde_json::Error>, raw: &str) -
         Ok(serde_json::Value::Null) => Value::Other("null"),
         Ok(serde_json::Value::Array(_)) => Value::Other("an array"),
         Ok(serde_json::Value::Object(_)) => Value::Other("an object"),
-        // The document parsed, so only a number's range can fail.
-        Err(_) => Value::OutOfRange(raw.to_owned()),
+        // The document parsed, so only a number's range, or the nesting of
+        // an array or object deeper than serde_json's recursion limit, can
+        // fail: its first character says which.
+        Err(_) => match raw.trim_start().as_bytes().first() {
+            Some(b'[') => Value::Other("an array"),
+            Some(b'{') => Value::Other("an object"),
+            _ => Value::OutOfRange(raw.to_owned()),
+        },
     }
 }
 

@@ -47,6 +47,7 @@ pub mod quartic;
 pub mod roots;
 pub mod scalar;
 pub mod sensitivity;
+pub mod split_fork;
 pub mod stability;
 pub mod system;
 pub mod units;

@@ -25,6 +25,7 @@ use crate::files::{self, Document, FileFormat, Origin, Value};
 use crate::generated::Parameters;
 use crate::number::compact;
 use crate::plausibility::{self, Warning};
+use crate::split_fork;
 use crate::system::SpeedModel;
 use crate::units::Units;
 use crate::values::{FormValues, Template};
@@ -229,6 +230,15 @@ impl ParameterSet {
     /// form may drop.
     fn check_fields(&mut self) -> Result<Vec<String>, ParameterError> {
         let form = self.form;
+        let mut assembled = Vec::new();
+        if form == Form::Benchmark {
+            if let Some((dropped, note)) = split_fork::assemble(&mut self.values) {
+                for k in &dropped {
+                    self.sigma.remove(k);
+                }
+                assembled.push(note);
+            }
+        }
         let missing: Vec<String> = form
             .required()
             .iter()
@@ -263,10 +273,10 @@ impl ParameterSet {
                 });
             }
         }
-        let notes = match unknown.is_empty() {
-            true => Vec::new(),
-            false => self.extras(unknown)?,
-        };
+        let mut notes = assembled;
+        if !unknown.is_empty() {
+            notes.extend(self.extras(unknown)?);
+        }
         if let Some((k, found)) = self.not_numbers.iter().next() {
             return Err(ParameterError::NotANumber {
                 field: k.clone(),
@@ -290,12 +300,19 @@ impl ParameterSet {
                 zero.join(", ")
             ));
         }
-        let described: Vec<String> = rest.iter().map(|k| self.describe_extra(k)).collect();
+        let strangers: Vec<String> = rest.iter().filter(|k| !is_body_field(k)).cloned().collect();
+        if !strangers.is_empty() {
+            return Err(ParameterError::Unknown {
+                form: self.form.name(),
+                fields: strangers,
+            });
+        }
+        let described = self.describe_extras(&rest);
         if !rest.is_empty() && !self.ignore_unsupported {
             return Err(ParameterError::Unsupported {
                 reason: format!(
                     "{}; {}",
-                    described.join(", "),
+                    described,
                     self.drop_advice(
                         rest.len(),
                         if rest.len() == 1 {
@@ -310,8 +327,7 @@ impl ParameterSet {
         }
         if !rest.is_empty() {
             notes.push(format!(
-                "ignored (the basic model cannot represent them): {}",
-                described.join(", ")
+                "ignored (the basic model cannot represent them): {described}"
             ));
         }
         for k in zero.iter().chain(&rest) {
@@ -321,19 +337,27 @@ impl ParameterSet {
         Ok(notes)
     }
 
-    fn describe_extra(&self, k: &str) -> String {
-        let value = match self.values.get(k) {
-            Some(v) => compact(*v),
-            None => self.not_numbers.get(k).cloned().unwrap_or_default(),
-        };
-        let what = if k.len() == 2 && k.starts_with('y') {
-            "a sideways mass-centre offset, but the model is left-right symmetric"
-        } else if k.starts_with('I') && (k.ends_with("xy") || k.ends_with("yz")) {
-            "an inertia product with the sideways axis, but the model is left-right symmetric"
-        } else {
-            "a parameter of a body or feature the model does not have"
-        };
-        format!("{} = {value} ({what})", files::excerpt(k))
+    /// The fields `ks` with their values, grouped by what they are, each
+    /// kind said once: "yB = 0.01 (a sideways ...); mG = 3, mS = 2 (...)".
+    fn describe_extras(&self, ks: &[String]) -> String {
+        let mut groups: Vec<(&str, Vec<String>)> = Vec::new();
+        for k in ks {
+            let value = match self.values.get(k) {
+                Some(v) => compact(*v),
+                None => self.not_numbers.get(k).cloned().unwrap_or_default(),
+            };
+            let what = extra_kind(k, ks.len() > 1);
+            let item = format!("{} = {value}", files::excerpt(k));
+            match groups.iter_mut().find(|g| g.0 == what) {
+                Some(g) => g.1.push(item),
+                None => groups.push((what, vec![item])),
+            }
+        }
+        let parts: Vec<String> = groups
+            .into_iter()
+            .map(|(what, items)| format!("{} ({what})", items.join(", ")))
+            .collect();
+        parts.join("; ")
     }
 
     /// How to drop `n` fields: a text file has no `ignore_unsupported`.
@@ -641,5 +665,34 @@ impl Benchmark {
             }
         }
         Ok(notes)
+    }
+}
+
+/// Whether `k` is named like a field of a BicycleParameters body (`mG`,
+/// `yB`, `IGxy`): one the basic model lacks, as opposed to a name no
+/// body has, which is an unknown field.
+fn is_body_field(k: &str) -> bool {
+    let b = k.as_bytes();
+    let body = |c: u8| c.is_ascii_uppercase();
+    match b {
+        [m, c] => b"mxyz".contains(m) && body(*c),
+        [b'I', c, a1, a2] => body(*c) && b"xyz".contains(a1) && b"xyz".contains(a2),
+        _ => false,
+    }
+}
+
+/// What the extra field `k` is, for a message; `many` for the plural.
+fn extra_kind(k: &str, many: bool) -> &'static str {
+    let sideways = k.len() == 2 && k.starts_with('y');
+    let product = k.starts_with('I') && (k.ends_with("xy") || k.ends_with("yz"));
+    match (sideways, product, many) {
+        (true, _, false) => "a sideways mass-centre offset, but the model is left-right symmetric",
+        (true, _, true) => "sideways mass-centre offsets, but the model is left-right symmetric",
+        (_, true, false) => {
+            "an inertia product with the sideways axis, but the model is left-right symmetric"
+        }
+        (_, true, true) => "inertia products with the sideways axis, but the model is left-right symmetric",
+        (_, _, false) => "a parameter of a body or feature the model does not have",
+        (_, _, true) => "parameters of bodies or features the model does not have",
     }
 }

@@ -363,8 +363,8 @@ fn ignored_and_replaced_values_are_reported() {
     assert_eq!(
         c.notes,
         [
-            "ignored (the basic model cannot represent them): mG = 3 (a parameter of a body or feature the model \
-             does not have), mS = 2 (a parameter of a body or feature the model does not have)",
+            "ignored (the basic model cannot represent them): mG = 3, mS = 2 (parameters of bodies or features \
+             the model does not have)",
             "replaced IRzz = 0.5 different from IRxx = 0.0603 (a knife-edge wheel is axisymmetric) by IRxx",
         ]
     );
@@ -457,4 +457,106 @@ fn a_template_converts_changed_values_as_the_full_path_does() {
         err.starts_with("unknown field for the benchmark form: trail (its parameters: w, c, lam,"),
         "{err}"
     );
+}
+
+/// BicycleParameters' Rigid bicycle: its file has the split fork (G, S)
+/// beside the front frame H.
+const RIGID: &str = include_str!("data/bicycleparameters/RigidBenchmark.txt");
+
+#[test]
+fn a_split_fork_beside_its_front_frame_uses_the_front_frame() {
+    let c = ParameterSet::from_bicycle_parameters(RIGID, "RigidBenchmark.txt")
+        .unwrap()
+        .convert()
+        .unwrap();
+    let notes: Vec<&String> = c.notes.iter().filter(|n| n.contains("split fork")).collect();
+    assert_eq!(
+        notes,
+        ["the file's split fork (handlebar G and fork S) beside its front frame H: H used as given, G and S dropped"]
+    );
+    // The same bicycle without G and S: the same design.
+    let without: String = RIGID
+        .lines()
+        .filter(|l| !(l.contains('G') || l.contains('S')) || l.starts_with('g'))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(!without.contains("mG") && without.contains("mH"));
+    let plain = ParameterSet::from_bicycle_parameters(&without, "Rigid-H.txt")
+        .unwrap()
+        .convert()
+        .unwrap();
+    assert_eq!(c.design, plain.design);
+}
+
+#[test]
+fn a_split_fork_alone_is_combined_as_bicycleparameters_combines_it() {
+    let without_h: String = RIGID
+        .lines()
+        .filter(|l| !l.contains('H'))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let set = ParameterSet::from_bicycle_parameters(&without_h, "Rigid-GS.txt").unwrap();
+    let c = set.convert().unwrap();
+    assert!(
+        c.notes.iter().any(|n| n
+            == "the front frame H combined from the file's split fork (handlebar G and fork S): \
+             masses added, mass centre weighted, inertias shifted by the parallel-axis theorem"),
+        "{:?}",
+        c.notes
+    );
+    // BicycleParameters 1.5.2 (numpy 2.4.6) on RigidBenchmark.txt's G and S:
+    // com.total_com for mH, xH, zH and the sum of inertia.parallel_axis of
+    // each part's tensor, as bicycleparameters.main's forkIsSplit branch.
+    let reference = [
+        ("mH", 5.7),
+        ("xH", 0.8168421052631579),
+        ("zH", -0.9906842105263158),
+        ("IHxx", 0.3531838315789474),
+        ("IHxz", -0.09459528421052632),
+        ("IHyy", 0.3499657894736843),
+        ("IHzz", 0.10388195789473684),
+    ];
+    let mut values = set.values.clone();
+    whipple_model::split_fork::assemble(&mut values).unwrap();
+    for (k, want) in reference {
+        let got = values[k];
+        assert!(
+            (got - want).abs() <= 1e-14 * want.abs().max(1.0),
+            "{k}: {got} vs {want}"
+        );
+    }
+    // And the design is the one with that H written out.
+    let mut with_h = without_h.clone();
+    for (k, v) in reference {
+        with_h += &format!("{k} = {v:?}\n");
+    }
+    let d = ParameterSet::from_bicycle_parameters(&with_h, "Rigid-H.txt")
+        .unwrap()
+        .convert()
+        .unwrap()
+        .design
+        .hand;
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(1.0);
+    let h = c.design.hand;
+    for (a, b) in [
+        (d.m_f, h.m_f),
+        (d.l_f, h.l_f),
+        (d.h_f, h.h_f),
+        (d.F_yy, h.F_yy),
+        (d.F_yz, h.F_yz),
+        (d.F_zz, h.F_zz),
+    ] {
+        assert!(close(a, b), "{a} vs {b}");
+    }
+}
+
+#[test]
+fn a_name_no_body_has_is_an_unknown_field() {
+    let text = format!("form = \"benchmark\"\n{}x = 3.0\n", benchmark_lines(""));
+    let err = ParameterSet::from_toml(&text, "x.toml")
+        .unwrap()
+        .to_hand()
+        .unwrap_err()
+        .to_string();
+    assert_eq!(err, "x.toml:28:1: unknown field for the benchmark form: x");
 }

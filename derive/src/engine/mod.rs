@@ -24,12 +24,14 @@ mod parse;
 mod print;
 mod rational;
 mod series;
+mod size;
 mod trig;
 
 pub use arena::{Context, CoordId, ExprId, Factors, Func, Name, SymbolId, View};
 pub use error::EngineError;
-pub use ops::{Monomial, SizeBound};
+pub use ops::Monomial;
 pub use parse::{identifiers, top_level_terms, ParseError};
 pub use print::{DisplayLine, Layout, Mark};
 pub use rational::Rational;
 pub use series::{Orders, Scale, Series};
+pub use size::{Shape, SizeBound};

@@ -327,24 +327,27 @@ impl<'a> Parser<'_, 'a> {
     }
 
     fn term(&mut self) -> Result<ExprId, ParseError> {
-        let mut acc = self.unary()?;
+        // One n-ary product of every factor: multiplying them in one by one
+        // would build (and hash-cons) every partial product, quadratic in
+        // time and memory for a product of 10^5 factors.
+        let mut factors = vec![self.unary()?];
         loop {
             match self.peek() {
                 Tok::Sym(b'*') => {
                     self.bump();
-                    let f = self.unary()?;
-                    acc = self.ctx.mul2(acc, f);
+                    factors.push(self.unary()?);
                 }
                 Tok::Sym(b'/') => {
                     self.bump();
                     let at = self.here();
                     let f = self.unary()?;
-                    acc = self.ctx.div(acc, f).map_err(|e| self.engine_error(at, e))?;
+                    let inv = self.ctx.inv(f).map_err(|e| self.engine_error(at, e))?;
+                    factors.push(inv);
                 }
                 _ => break,
             }
         }
-        Ok(acc)
+        Ok(self.ctx.mul(&factors))
     }
 
     fn unary(&mut self) -> Result<ExprId, ParseError> {

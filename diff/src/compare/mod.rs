@@ -334,6 +334,18 @@ impl<'a> Comparer<'a> {
         Ok(())
     }
 
+    /// A weight (in `of` or `equals`) of the equation `of`, parsed; zero is
+    /// refused, as it would drop that equation and let a published one
+    /// "agree" with nothing.
+    fn weight(&mut self, w: &Text, of: &str) -> Result<ExprId, DiffError> {
+        let weight = self.n.parse_theirs(self.m, &mut self.d, w)?;
+        let expanded = self.n.tc.expand(weight);
+        if self.n.tc.is_zero(expanded) {
+            return Err(self.err(w.span.start, format!("the weight of {of} is zero")));
+        }
+        Ok(weight)
+    }
+
     fn combination(&mut self, c: &'a crate::schema::Combination) -> Result<Section, DiffError> {
         let mut parts = Vec::new();
         for (id, w) in &c.of {
@@ -348,7 +360,7 @@ impl<'a> Comparer<'a> {
                 Some(t) => self.n.parse_theirs(self.m, &mut self.d, t)?,
                 None => self.n.tc.zero(),
             };
-            let weight = self.n.parse_theirs(self.m, &mut self.d, w)?;
+            let weight = self.weight(w, &id.name)?;
             let f = self.n.tc.sub(lhs, rhs);
             parts.push(self.n.tc.mul2(weight, f));
         }
@@ -454,7 +466,7 @@ impl<'a> Comparer<'a> {
         let mut derived_dim: Option<Dim> = None;
         for (name, w) in &l.compare.equals {
             let form = self.d.equation(&name.name)?.expect("checked");
-            let weight = self.n.parse_theirs(self.m, &mut self.d, w)?;
+            let weight = self.weight(w, &name.name)?;
             let wd = {
                 let n = &self.n;
                 let dims = |a: ExprId| n.their_atom_dimension(a);

@@ -209,9 +209,11 @@ pub fn canonical(
         Some(_) => source.report_propagated(&report.warnings),
         None => source.report(&report.warnings),
     }
-    let text = match format {
-        CanonicalFormat::Json => report.json(),
-        CanonicalFormat::Text => report.text() + &spread.unwrap_or_default(),
-    };
-    output::report(&text, stdout_taken)
+    output::stream(stdout_taken, |w| match format {
+        CanonicalFormat::Json => report.write_json(w),
+        CanonicalFormat::Text => {
+            report.write_text(w)?;
+            w.write_all(spread.unwrap_or_default().as_bytes())
+        }
+    })
 }

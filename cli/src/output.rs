@@ -79,6 +79,21 @@ pub fn report(text: &str, stdout_taken: bool) -> Result<(), CliError> {
     print(text)
 }
 
+/// Streams a command's report (see [`report`]) through a buffer, so that
+/// a long one is never held whole in memory.
+pub fn stream(
+    stdout_taken: bool,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), CliError> {
+    if stdout_taken {
+        let mut err = std::io::BufWriter::new(std::io::stderr().lock());
+        let _ = write(&mut err).and_then(|()| err.flush());
+        return Ok(());
+    }
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    write(&mut out).and_then(|()| out.flush()).map_err(stdout_error)
+}
+
 /// Writes pieces on stdout, flushed.
 fn print_bytes(pieces: &[&[u8]]) -> Result<(), CliError> {
     let mut out = std::io::stdout().lock();

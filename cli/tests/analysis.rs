@@ -118,3 +118,77 @@ fn bad_input_is_a_clear_error() {
     assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("--from"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn canonical_output_is_byte_for_byte_what_it_was_before_streaming() {
+    // Written by whipple canonical before its output was streamed (commit
+    // 5049679): the same bytes, a speed at a time.
+    let speeds = ["--speeds", "0,1.5,3,4.5,6.25"];
+    for (format, golden) in [
+        ("text", include_str!("data/canonical-benchmark.txt")),
+        ("json", include_str!("data/canonical-benchmark.json")),
+    ] {
+        let out = whipple(
+            &[
+                &["canonical", "--preset", "benchmark", "--format", format],
+                &speeds[..],
+            ]
+            .concat(),
+        );
+        assert!(out.status.success());
+        assert_eq!(String::from_utf8_lossy(&out.stdout), golden, "{format}");
+    }
+}
+
+/// The peak resident memory (KiB) of `whipple args`, its output discarded
+/// (by `wait4`, which reports the child's own maximum).
+fn peak_kib(args: &[String]) -> i64 {
+    let child = Command::new(env!("CARGO_BIN_EXE_whipple"))
+        .args(args)
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut status = 0;
+    // SAFETY: rusage is plain data, zeroed is a valid value, and wait4
+    // only writes it and the status for our own child.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    let pid = unsafe { libc::wait4(child.id() as i32, &mut status, 0, &mut usage) };
+    assert_eq!(pid, child.id() as i32);
+    assert!(
+        libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0,
+        "{args:?}"
+    );
+    usage.ru_maxrss
+}
+
+/// `canonical --speeds` over `n` speeds, in arguments of 10^4 speeds each
+/// (one argument may hold at most 128 KiB).
+fn canonical_args(n: usize, format: &str) -> Vec<String> {
+    let mut args: Vec<String> = ["canonical", "--preset", "benchmark", "--format", format]
+        .map(String::from)
+        .to_vec();
+    let speeds: Vec<String> = (0..n)
+        .map(|k| format!("{:.5}", 10.0 * k as f64 / n as f64))
+        .collect();
+    for chunk in speeds.chunks(10_000) {
+        args.push("--speeds".into());
+        args.push(chunk.join(","));
+    }
+    args
+}
+
+#[test]
+fn canonical_streams_its_output_in_memory_that_does_not_grow_with_the_speeds() {
+    for format in ["json", "text"] {
+        let small = peak_kib(&canonical_args(1_000, format));
+        let large = peak_kib(&canonical_args(100_000, format));
+        // 10^5 speeds write 40 MB of JSON; held whole it took 0.8 GB. What
+        // still grows is the input: the parsed speeds (clap keeps each
+        // argument's values) and their eigenvalues, 30 MB against 6 MB for
+        // 10^3 speeds, about 240 bytes a speed.
+        assert!(
+            large < 8 * small,
+            "{format}: {large} KiB for 10^5 speeds, {small} for 10^3"
+        );
+    }
+}

@@ -8,6 +8,7 @@ use crate::stability::check_speeds;
 use crate::text;
 use crate::{ReportError, Source};
 use serde_json::{json, Value};
+use std::io::Write;
 use whipple_model::benchmark::Canonical;
 use whipple_model::hurwitz::{self, Hurwitz};
 use whipple_model::number::fixed;
@@ -75,14 +76,16 @@ impl<'a> CanonicalReport<'a> {
 
     /// The JSON of `whipple canonical`, as a value.
     pub fn json_value(&self) -> Value {
+        let mut v = self.json_without_eigenvalues();
+        v["eigenvalues"] = self.eigenvalues.iter().map(eigenvalues_at).collect();
+        v
+    }
+
+    /// Every key of [`Self::json_value`], the eigenvalues an empty array.
+    fn json_without_eigenvalues(&self) -> Value {
         let (source, h) = (self.source, &self.hurwitz);
         let units = source.set.units;
         let m = |a: [[f64; 2]; 2]| json!([a[0], a[1]]);
-        let eig: Vec<Value> = self
-            .eigenvalues
-            .iter()
-            .map(|(s, z)| json!({ "speed": s, "eigenvalues": z.iter().map(|z| json!({ "re": z.re, "im": z.im })).collect::<Vec<_>>() }))
-            .collect();
         let mut v = json!({
             "name": source.name,
             "model": model_description(source),
@@ -92,7 +95,7 @@ impl<'a> CanonicalReport<'a> {
             "notes": source.conversion.notes,
             "warnings": json::warnings(source, &self.warnings),
             "g": source.conversion.design.hand.g,
-            "eigenvalues": eig,
+            "eigenvalues": [],
             "stable_intervals": json::intervals(&h.intervals, self.to_base),
             "crossings": json::crossings(&h.crossings, self.to_base),
             "weave_speed": h.weave_speed().map(|w| w / self.to_base),
@@ -106,11 +109,50 @@ impl<'a> CanonicalReport<'a> {
 
     /// The JSON of `whipple canonical`, pretty-printed.
     pub fn json(&self) -> String {
-        pretty(&self.json_value())
+        let mut out = Vec::new();
+        self.write_json(&mut out).expect("writing to memory");
+        String::from_utf8(out).expect("JSON is UTF-8")
+    }
+
+    /// Writes [`Self::json`] to `w` a speed at a time: the bytes of
+    /// [`crate::json::pretty`] of [`Self::json_value`], in memory that does
+    /// not grow with the number of speeds (the value of 10^5 speeds took
+    /// 0.8 GB).
+    pub fn write_json(&self, w: &mut dyn Write) -> std::io::Result<()> {
+        let whole = pretty(&self.json_without_eigenvalues());
+        let (head, tail) = whole
+            .split_once(EMPTY_EIGENVALUES)
+            .expect("the top-level eigenvalues key, sorted among the others");
+        w.write_all(head.as_bytes())?;
+        if self.eigenvalues.is_empty() {
+            w.write_all(EMPTY_EIGENVALUES.as_bytes())?;
+        } else {
+            w.write_all(b"\n  \"eigenvalues\": [")?;
+            for (i, e) in self.eigenvalues.iter().enumerate() {
+                let item =
+                    serde_json::to_string_pretty(&eigenvalues_at(e)).expect("JSON of numbers serialises");
+                w.write_all(if i == 0 { b"\n" } else { b",\n" })?;
+                for (k, line) in item.lines().enumerate() {
+                    if k > 0 {
+                        w.write_all(b"\n")?;
+                    }
+                    write!(w, "    {line}")?;
+                }
+            }
+            w.write_all(b"\n  ],")?;
+        }
+        w.write_all(tail.as_bytes())
     }
 
     /// The report as text.
     pub fn text(&self) -> String {
+        let mut out = Vec::new();
+        self.write_text(&mut out).expect("writing to memory");
+        String::from_utf8(out).expect("text is UTF-8")
+    }
+
+    /// Writes [`Self::text`] to `w`, a line of eigenvalues at a time.
+    pub fn write_text(&self, w: &mut dyn Write) -> std::io::Result<()> {
         let (source, h) = (self.source, &self.hurwitz);
         let mut o = format!("whipple canonical: {} ({})\n", source.name, source.description);
         o += &format!(
@@ -135,6 +177,7 @@ impl<'a> CanonicalReport<'a> {
             );
         }
         o += "\nEigenvalues [1/s]:\n";
+        w.write_all(o.as_bytes())?;
         for (s, z) in &self.eigenvalues {
             let parts: Vec<String> = z
                 .iter()
@@ -150,11 +193,19 @@ impl<'a> CanonicalReport<'a> {
                     }
                 })
                 .collect();
-            o += &format!("  {:>6} m/s: {}\n", fixed(*s, 2), parts.join(", "));
+            writeln!(w, "  {:>6} m/s: {}", fixed(*s, 2), parts.join(", "))?;
         }
-        o += "\nStable speeds (exact):\n";
+        let mut o = String::from("\nStable speeds (exact):\n");
         o += &format!("  {}\n", text::intervals(h, self.to_base, "m/s"));
         o += &text::crossings(h, self.to_base, "m/s");
-        o
+        w.write_all(o.as_bytes())
     }
+}
+
+/// The top-level `eigenvalues` key, empty, as [`crate::json::pretty`] prints it.
+const EMPTY_EIGENVALUES: &str = "\n  \"eigenvalues\": [],";
+
+/// The JSON of the eigenvalues at one speed.
+fn eigenvalues_at((s, z): &(f64, [Complex; 4])) -> Value {
+    json!({ "speed": s, "eigenvalues": z.iter().map(|z| json!({ "re": z.re, "im": z.im })).collect::<Vec<_>>() })
 }

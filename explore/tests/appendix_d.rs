@@ -63,9 +63,10 @@ fn the_schwinn_varsity_is_self_stable_from_8_47_to_11_87_mph() {
 
 /// Demonstration 3, "Increasing the inertia of the front wheel ... significantly
 /// increases its stability ... slower stable speeds": the lowest stable
-/// speed falls all the way from C_f/a_f = 0 to 200 lbm in, by 0.0689 mph
-/// per lbm in at the Schwinn's 50 (a 10 % heavier wheel: 0.32 mph lower).
-/// The capsize speed falls faster, so the band narrows.
+/// speed falls all the way from C_f/a_f = 0 to 200 lbm in, by 0.06852 mph
+/// per lbm in at the Schwinn's 50 (a 10 % heavier wheel: 0.32148 mph
+/// lower). The capsize speed falls faster (0.12489), so the band narrows.
+/// The digits are the README's, to the last printed.
 #[test]
 fn a_heavier_front_wheel_lowers_the_lowest_stable_speed() {
     let t = template("schwinn-varsity");
@@ -78,13 +79,14 @@ fn a_heavier_front_wheel_lowers_the_lowest_stable_speed() {
     let slope =
         (lowest(&t, &[("Cf_over_af", 50.0 + h)]) - lowest(&t, &[("Cf_over_af", 50.0 - h)])) / (2.0 * h);
     assert!(
-        close(slope, -0.0689, 5e-4),
+        close(slope, -0.068518, 5e-7),
         "d V_min / d (C_f/a_f) = {slope} mph per lbm in"
     );
     let ten_percent = lowest(&t, &[]) - lowest(&t, &[("Cf_over_af", 55.0)]);
-    assert!(close(ten_percent, 0.3215, 5e-4), "{ten_percent}");
+    assert!(close(ten_percent, 0.32148, 5e-6), "{ten_percent}");
     let capsize = |c: f64| analysis(&t, &[("Cf_over_af", c)]).capsize_speed().unwrap() / MPH;
     let capsize_slope = (capsize(50.0 + h) - capsize(50.0 - h)) / (2.0 * h);
+    assert!(close(capsize_slope, -0.12489, 5e-6), "{capsize_slope}");
     assert!(capsize_slope < slope, "{capsize_slope}");
 }
 
@@ -102,6 +104,13 @@ fn a_negative_steer_spring_stabilizes_the_schwinn_with_negative_trail() {
     let t = template("schwinn-varsity");
     let trail = ("c_f", -1.0);
     assert!(analysis(&t, &[trail]).intervals.is_empty());
+    // Not the `negative-trail` preset (Hand's figure, another bicycle): it
+    // is stable above 7.61 mph.
+    let other = intervals(&analysis(&template("negative-trail"), &[]));
+    assert!(
+        close(other[0].0, 7.6108, 5e-5) && other[0].1.is_none(),
+        "{other:?}"
+    );
     for k in [-11_900.0, -5000.0, 0.0, 1000.0, 1e5, 1e7] {
         assert!(
             analysis(&t, &[trail, ("k_psi", k)]).intervals.is_empty(),

@@ -525,3 +525,475 @@ fn generated_files_and_options_never_hang_panic_or_print_non_finite_numbers() {
     assert!(count("exit 0") > cases / 20 && count("exit 1 or 2") > cases / 20);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A value for an option: usually a plausible one, sometimes an awkward
+/// number or plain garbage.
+fn value(rng: &mut Rng, usual: &[&str]) -> String {
+    match rng.below(10) {
+        0 => special(rng, 5.0),
+        1 => rng
+            .pick(&["", "abc", "-", "1:2:3:4", "x=", "=1", "nan:1", "0:0:0", "é"])
+            .to_string(),
+        _ => rng.pick(usual).to_string(),
+    }
+}
+
+/// A bicycle: a preset (sometimes unknown) or one of the case's files.
+fn bicycle(rng: &mut Rng, file: &str) -> Vec<String> {
+    match rng.below(3) {
+        0 => vec!["--params".into(), file.into()],
+        _ => vec![
+            "--preset".into(),
+            value(
+                rng,
+                &[
+                    "benchmark",
+                    "schwinn-varsity",
+                    "trail",
+                    "primitive",
+                    "negative-trail",
+                    "nope",
+                ],
+            ),
+        ],
+    }
+}
+
+/// Options of every command but `studio` (a server), with their usual values.
+fn command_line(rng: &mut Rng, dir: &Path, index: usize, file: &str, model: &str) -> Vec<String> {
+    let out = |ext: &str| dir.join(format!("out{index}.{ext}")).display().to_string();
+    let (name, options): (&str, Vec<(&str, Vec<String>)>) = match rng.below(13) {
+        0 => (
+            "derive",
+            vec![
+                (
+                    "--variant",
+                    vec![
+                        "steer-damper".into(),
+                        "all".into(),
+                        "lean-feedback+front-gyrostat".into(),
+                        "nope".into(),
+                    ],
+                ),
+                ("--route", vec!["lagrange".into(), "newton-euler".into()]),
+                ("--format", vec!["text".into(), "json".into(), "latex".into()]),
+            ],
+        ),
+        1 => (
+            "walkthrough",
+            vec![
+                ("--format", vec!["html".into(), "markdown".into(), "latex".into()]),
+                ("--variant", vec!["basic".into(), "steer-spring".into()]),
+                ("--preset", vec!["benchmark".into(), "nope".into()]),
+                ("-o", vec![out("html"), out("md")]),
+            ],
+        ),
+        2 => (
+            "explore",
+            vec![
+                (
+                    "--x",
+                    vec![
+                        "c_f=0:2:4".into(),
+                        "lambda=0:30:3".into(),
+                        "c_f=a:b:c".into(),
+                        "c_f=0:2:100000".into(),
+                    ],
+                ),
+                (
+                    "--y",
+                    vec![
+                        "lambda=0:20:3".into(),
+                        "Cf_over_af=10:90:2".into(),
+                        "k_psi=-1e4:0:3".into(),
+                    ],
+                ),
+                (
+                    "--metric",
+                    vec![
+                        "min-stable-speed".into(),
+                        "stable-width".into(),
+                        "settling-time".into(),
+                    ],
+                ),
+                ("--max-speed", vec!["50".into(), "0".into(), "1e300".into()]),
+                ("--at-speed", vec!["5".into(), "-1".into()]),
+                ("--over", vec!["2:8".into(), "8:2".into()]),
+                ("--csv", vec![out("csv")]),
+                ("-o", vec![out("png")]),
+            ],
+        ),
+        3 => (
+            "optimize",
+            vec![
+                (
+                    "--vary",
+                    vec![
+                        "c_f=0:3".into(),
+                        "lambda=0:40".into(),
+                        "m_f=0:100".into(),
+                        "c_f=3:0".into(),
+                    ],
+                ),
+                (
+                    "--objective",
+                    vec!["min-stable-speed".into(), "max-stable-width".into()],
+                ),
+                ("--max-speed", vec!["50".into(), "1e300".into()]),
+                ("--min-width", vec!["1".into(), "-1".into()]),
+            ],
+        ),
+        4 => (
+            "compare",
+            vec![
+                ("--to", vec!["10".into(), "0".into(), "1e300".into()]),
+                ("--format", vec!["text".into(), "json".into()]),
+                ("--plot", vec![out("svg")]),
+            ],
+        ),
+        5 => (
+            "modes",
+            vec![
+                ("--speed", vec!["5".into(), "0".into(), "1e200".into()]),
+                ("--from", vec!["1".into(), "30".into()]),
+                ("--to", vec!["10".into(), "-5".into()]),
+                ("--step", vec!["1".into(), "0".into(), "1e-300".into()]),
+                ("--format", vec!["text".into(), "json".into()]),
+                ("--plot", vec![out("svg")]),
+            ],
+        ),
+        6 => (
+            "response",
+            vec![
+                ("--speed", vec!["5".into(), "0".into()]),
+                (
+                    "--input",
+                    vec!["steer-torque".into(), "lean-torque".into(), "nope".into()],
+                ),
+                ("--output", vec!["steer".into(), "lean".into(), "nope".into()]),
+                (
+                    "--frequencies",
+                    vec!["0.1:100:50".into(), "100:0.1:5".into(), "0:1:1".into()],
+                ),
+                ("--format", vec!["text".into(), "json".into()]),
+                ("--bode", vec![out("svg")]),
+            ],
+        ),
+        7 => (
+            "simulate",
+            vec![
+                ("--speed", vec!["5".into(), "0".into()]),
+                (
+                    "--initial",
+                    vec!["lean=0.1".into(), "steer-rate=1".into(), "nope=1".into()],
+                ),
+                (
+                    "--input",
+                    vec![
+                        "steer-torque=pulse:1:0.1:0.3".into(),
+                        "lean-torque=step:1".into(),
+                        "x=y".into(),
+                    ],
+                ),
+                ("--duration", vec!["5".into(), "0".into(), "1e9".into()]),
+                ("--samples", vec!["100".into(), "0".into(), "100000000".into()]),
+                ("--format", vec!["text".into(), "json".into(), "csv".into()]),
+                ("--csv", vec![out("csv")]),
+                ("--plot", vec![out("svg")]),
+            ],
+        ),
+        8 => (
+            "uncertainty",
+            vec![
+                ("--method", vec!["linear".into(), "monte-carlo".into()]),
+                ("--samples", vec!["200".into(), "0".into(), "1000000000".into()]),
+                ("--seed", vec!["1".into()]),
+                (
+                    "--sigma",
+                    vec![
+                        "c=0.005".into(),
+                        "lam=0.005".into(),
+                        "mB=-1".into(),
+                        "zz=1".into(),
+                    ],
+                ),
+                ("--at-speed", vec!["5".into()]),
+                ("--format", vec!["text".into(), "json".into()]),
+                ("--plot", vec![out("svg")]),
+            ],
+        ),
+        9 => (
+            "stability",
+            vec![
+                ("--from", vec!["0.5".into(), "30".into()]),
+                ("--to", vec!["20".into()]),
+                ("--step", vec!["0.5".into()]),
+                ("--format", vec!["text".into(), "json".into()]),
+            ],
+        ),
+        10 => (
+            "canonical",
+            vec![
+                ("--speeds", vec!["0,2,4".into(), "5".into()]),
+                ("--format", vec!["text".into(), "json".into()]),
+            ],
+        ),
+        _ => ("diff", vec![("--format", vec!["text".into(), "json".into()])]),
+    };
+    let mut args = vec![name.to_string()];
+    match name {
+        "derive" | "walkthrough" => {}
+        "diff" => args.push(model.into()),
+        "compare" => {
+            for _ in 0..1 + rng.below(2) {
+                let pick = value(rng, &["benchmark", "trail", "schwinn-varsity", file]);
+                args.push(pick);
+            }
+        }
+        _ => args.extend(bicycle(rng, file)),
+    }
+    // Half the cases are clean (each option's first, valid value, and the
+    // options that exclude each other not together), to reach the reports.
+    let clean = rng.chance(50);
+    let excluded =
+        |o: &str| clean && matches!(o, "--from" | "--to" | "--step" | "--over") && name != "stability";
+    for (option, usual) in &options {
+        // Required options (clap's or the command's): nearly always given.
+        let required = matches!(
+            (name, *option),
+            (_, "--x" | "--y" | "--vary")
+                | ("walkthrough", "--format")
+                | ("modes" | "response" | "simulate", "--speed")
+                | ("response", "--input" | "--output")
+                | ("simulate", "--duration")
+        );
+        if !excluded(option) && rng.chance(if required { 95 } else { 30 }) {
+            let usual: Vec<&str> = usual.iter().map(String::as_str).collect();
+            args.push(option.to_string());
+            args.push(if clean {
+                usual[0].to_owned()
+            } else {
+                value(rng, &usual)
+            });
+        }
+    }
+    if clean && name != "diff" && args.iter().any(|a| a == "--params") && rng.chance(50) {
+        // A preset, for a report whatever the file holds.
+        let at = args.iter().position(|a| a == "--params").unwrap();
+        args[at] = "--preset".into();
+        args[at + 1] = "benchmark".into();
+    }
+    args
+}
+
+/// A published-model file for `diff`: a shipped one, perhaps damaged.
+fn model_file(rng: &mut Rng, dir: &Path, index: usize) -> String {
+    let shipped = [
+        "carvallo-1901.toml",
+        "meijaard-2007.toml",
+        "bower-1915.toml",
+        "weir-1972.toml",
+    ];
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../published")
+        .join(rng.pick(&shipped));
+    let mut text = std::fs::read_to_string(&path).unwrap();
+    match rng.below(5) {
+        0 => return path.display().to_string(),
+        1 => {
+            let mut at = rng.below(text.len());
+            while !text.is_char_boundary(at) {
+                at -= 1;
+            }
+            text.truncate(at);
+        }
+        2 => {
+            // A line's value replaced by an awkward expression.
+            let awkward = [
+                "(c + w)^400",
+                "((((a))))",
+                "1/0",
+                "c_w^-1000000",
+                "0*0^0",
+                "sin(",
+                "m_r**2",
+                "1e999",
+                "\u{0}",
+            ];
+            let lines: Vec<&str> = text.lines().collect();
+            let k = rng.below(lines.len());
+            let key = lines[k].split('=').next().unwrap_or("").trim();
+            let line = format!("{key} = \"{}\"", rng.pick(&awkward));
+            text = lines
+                .iter()
+                .enumerate()
+                .map(|(i, l)| if i == k { line.as_str() } else { l })
+                .collect::<Vec<_>>()
+                .join("\n");
+        }
+        3 => {
+            let at = rng.below(text.len());
+            let byte = *rng.pick(&["[", "]", "\"", "=", "\n", "{", "#"]);
+            if text.is_char_boundary(at) {
+                text.insert_str(at, byte);
+            }
+        }
+        _ => text = text.replace("1", "0"),
+    }
+    let file = dir.join(format!("model{index}.toml"));
+    std::fs::write(&file, text).unwrap();
+    file.display().to_string()
+}
+
+/// Runs `args` under a 2 GB address-space limit and `limit`: its exit
+/// code (None when killed or timed out), stdout and stderr.
+fn run_bounded(args: &[String], limit: Duration) -> (Option<i32>, String, String, bool) {
+    let start = Instant::now();
+    let quoted: Vec<String> = args
+        .iter()
+        .map(|a| format!("'{}'", a.replace('\'', "'\\''")))
+        .collect();
+    let script = format!(
+        "ulimit -v 2000000; exec {} {}",
+        env!("CARGO_BIN_EXE_whipple"),
+        quoted.join(" ")
+    );
+    let mut child = Command::new("sh")
+        .args(["-c", &script])
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let (mut out, mut err) = (child.stdout.take().unwrap(), child.stderr.take().unwrap());
+    let readers = (
+        std::thread::spawn(move || std::io::read_to_string(&mut out).unwrap_or_default()),
+        std::thread::spawn(move || std::io::read_to_string(&mut err).unwrap_or_default()),
+    );
+    let mut timed_out = false;
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            timed_out = true;
+            break child.wait().unwrap();
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    };
+    (
+        status.code(),
+        readers.0.join().unwrap(),
+        readers.1.join().unwrap(),
+        timed_out,
+    )
+}
+
+/// What is wrong with one run of a command line, `malformed` when it was
+/// made malformed on purpose (an unknown option, an enum value that is none).
+fn check_command(args: &[String], malformed: bool) -> Result<i32, String> {
+    let (code, stdout, stderr, timed_out) = run_bounded(args, Duration::from_secs(20));
+    if timed_out {
+        return Err("still running after 20 s".into());
+    }
+    if stderr.contains("panicked") || code == Some(101) {
+        return Err(format!("panic: {stderr}"));
+    }
+    let Some(code) = code else {
+        return Err(format!("killed (memory?): {stderr}"));
+    };
+    let diff = args[0] == "diff";
+    if malformed {
+        return match code {
+            2 => Ok(2),
+            _ => Err(format!("a malformed command line exited {code}: {stderr}")),
+        };
+    }
+    let report = code == 0 || (diff && code == 1);
+    if report {
+        let json_ok = !stdout.trim_start().starts_with('{')
+            || serde_json::from_str::<serde_json::Value>(&stdout).is_ok();
+        return match json_ok && finite_text(&stdout) {
+            true => Ok(code),
+            false => Err(format!(
+                "exit {code} with non-finite or broken output:\n{}",
+                &stdout[..stdout.len().min(2000)]
+            )),
+        };
+    }
+    let last = stderr.lines().last().unwrap_or("");
+    // clap's own refusals are several lines (usage and a hint): exit 2.
+    let clap = code == 2 && stderr.starts_with("error:");
+    let one_line = stderr.lines().all(|l| l.starts_with("whipple: ")) && !last.is_empty();
+    match (code, one_line || clap) {
+        (1..=3, true) => Ok(code),
+        _ => Err(format!("exit {code} without one-line messages:\n{stderr}")),
+    }
+}
+
+#[test]
+fn every_command_takes_random_options_and_files_without_panic_hang_or_non_finite_output() {
+    let seed = env_number("WHIPPLE_FUZZ_SEED", DEFAULT_SEED);
+    let cases = env_number("WHIPPLE_FUZZ_COMMANDS", 300) as usize;
+    let dir = std::env::temp_dir().join(format!("whipple-fuzz-commands-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |i: usize| -> Result<(String, i32), String> {
+        let mut rng = Rng::for_case(seed ^ 0xc0de, i);
+        let case = generate(&mut rng, &dir, i);
+        std::fs::write(&case.name, &case.text).unwrap();
+        let model = model_file(&mut rng, &dir, i);
+        let mut args = command_line(&mut rng, &dir, i, &case.name, &model);
+        let malformed = rng.chance(15);
+        if malformed {
+            // At the end, where it cannot be taken for another option's value.
+            args.push(rng.pick(&["--no-such-option", "--format=nope"]).to_string());
+        }
+        check_command(&args, malformed)
+            .map(|code| (args[0].clone(), code))
+            .map_err(|why| format!("case {i}: {args:?}: {why}"))
+    };
+    let results: Vec<Result<(String, i32), String>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..2)
+            .map(|w| scope.spawn(move || (w..cases).step_by(2).map(run).collect::<Vec<_>>()))
+            .collect();
+        handles.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    });
+    let failures: Vec<&String> = results.iter().filter_map(|r| r.as_ref().err()).collect();
+    let mut tally: std::collections::BTreeMap<(String, i32), usize> = Default::default();
+    for (command, code) in results.iter().filter_map(|r| r.as_ref().ok()) {
+        *tally.entry((command.clone(), *code)).or_default() += 1;
+    }
+    eprintln!("fuzz of every command: seed {seed:#x}, {cases} runs, (command, exit): count {tally:?}");
+    let failed: Vec<&str> = failures.iter().take(8).map(|s| s.as_str()).collect();
+    assert!(
+        failures.is_empty(),
+        "{} of {cases} failed:\n{}",
+        failures.len(),
+        failed.join("\n")
+    );
+    // Every command must have run to a report at least once, and been
+    // refused at least once, or the generator has gone blind to it.
+    for command in [
+        "derive",
+        "walkthrough",
+        "explore",
+        "optimize",
+        "compare",
+        "modes",
+        "response",
+        "simulate",
+        "uncertainty",
+        "stability",
+        "canonical",
+        "diff",
+    ] {
+        let ran = |ok: bool| {
+            tally
+                .iter()
+                .any(|((c, code), _)| c == command && (*code == 0) == ok)
+        };
+        assert!(ran(true) && ran(false), "{command}: {tally:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

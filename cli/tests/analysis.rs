@@ -142,6 +142,8 @@ fn canonical_output_is_byte_for_byte_what_it_was_before_streaming() {
 
 /// The peak resident memory (KiB) of `whipple args`, its output discarded
 /// (by `wait4`, which reports the child's own maximum).
+// The child is reaped by wait4, which std's Child does not see.
+#[allow(clippy::zombie_processes)]
 fn peak_kib(args: &[String]) -> i64 {
     let child = Command::new(env!("CARGO_BIN_EXE_whipple"))
         .args(args)

@@ -21,6 +21,7 @@ use whipple_explore::map::{threads, Grid, Map, Options};
 use whipple_explore::optimize::{optimize, Objective, Speeds, MAX_PARAMETERS};
 use whipple_explore::settling::Scope;
 use whipple_explore::sweep::{distinct, in_form_for, name_of, Bounds, Sweep};
+use whipple_model::describe::axis_label;
 use whipple_model::number::{compact, fixed};
 use whipple_model::params::ParameterSet;
 use whipple_model::presets::{preset, NAMES};
@@ -79,6 +80,32 @@ pub enum ObjectiveName {
     MaxRealPart,
 }
 
+/// Formats of `explore`'s picture.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MapFormat {
+    /// A PNG image.
+    Png,
+    /// An SVG document (text and lines as vectors, the cells one embedded image).
+    Svg,
+}
+
+impl MapFormat {
+    /// The format given, else the one `-o`'s extension names (`.svg`), else PNG.
+    fn of(given: Option<MapFormat>, output: Option<&Path>) -> MapFormat {
+        let svg = output
+            .and_then(Path::extension)
+            .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+        given.unwrap_or(if svg { MapFormat::Svg } else { MapFormat::Png })
+    }
+
+    fn extension(self) -> &'static str {
+        match self {
+            MapFormat::Png => "png",
+            MapFormat::Svg => "svg",
+        }
+    }
+}
+
 /// Output formats of `compare`.
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum CompareFormat {
@@ -130,9 +157,12 @@ pub struct ExploreArgs {
     /// What the colours show.
     #[arg(long, value_enum, default_value_t = MetricName::MinStableSpeed)]
     metric: MetricName,
-    /// Draw the map as a PNG heat map (atomically; never over a file this command did not write).
+    /// Draw the map as a heat map, PNG or SVG (atomically; never over a file this command did not write).
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: Option<PathBuf>,
+    /// The heat map's format (default: SVG for a name ending in .svg, else PNG).
+    #[arg(long, value_enum, value_name = "FORMAT")]
+    format: Option<MapFormat>,
     /// Write one CSV row per design, with its exact stable intervals.
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
@@ -317,35 +347,14 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
     let base = (template.base().get(x.field), template.base().get(y.field));
     let described = format!("{} over {} and {}", source.name, x.field.name(), y.field.name());
     let mut report = summary(&source, &template, &map, (metric, scope), limit, base, computed);
-    let image: Option<Vec<u8>> = args.output.as_ref().map(|_| {
-        let (unit, unit_factor, saturate) = match metric.quantity() {
-            Quantity::Speed => (units.table_speed(), factor, limit),
-            // A design near the edge of stability takes arbitrarily long:
-            // the colours saturate at ten times the quickest.
-            Quantity::Time => (
-                "s",
-                1.0,
-                10.0 * heatmap::value_range(&map, metric).map_or(1.0, |r| r.0),
-            ),
-            Quantity::Rate => ("1/s", 1.0, f64::INFINITY),
-        };
-        let settled = scope.map_or(String::new(), |s| {
-            format!("; eigenvalues {}", scope_text(s, units))
-        });
-        let labels = Labels {
-            title: format!("{}: {}", source.name, metric.describe()),
-            subtitle: format!(
-                "{} designs, exact stable speeds (Routh-Hurwitz){settled}; {}",
-                map.cells.len(),
-                units.describe()
-            ),
-            speed_unit: unit.into(),
-            speed_factor: unit_factor,
-            base,
-            saturate,
-        };
-        heatmap::draw(&map, metric, &labels).png(&format!("{}: {described}", csv::MARKER))
-    });
+    let format = MapFormat::of(args.format, args.output.as_deref());
+    let image = match &args.output {
+        Some(_) => {
+            let labels = map_labels(&source, &map, (metric, scope), units, (limit, base));
+            Some(draw_map(&map, metric, &labels, format, &described)?)
+        }
+        None => None,
+    };
     let table = args
         .csv
         .as_ref()
@@ -356,9 +365,10 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
         .iter()
         .flat_map(|(head, rows)| std::iter::once(head.as_bytes()).chain(rows.iter().map(|r| r.as_bytes())))
         .collect();
+    let image_extension = [format.extension()];
     let mut outputs: Vec<Output> = Vec::new();
     for (option, path, extension, content) in [
-        ("-o", &args.output, &["png"][..], &image_pieces),
+        ("-o", &args.output, &image_extension[..], &image_pieces),
         ("--csv", &args.csv, &["csv"][..], &table_pieces),
     ] {
         if let Some(path) = path {
@@ -379,6 +389,62 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
         report += "(give -o FILE.png to draw the map, --csv FILE for every design)\n";
     }
     output::report(&report, stdout_taken)
+}
+
+/// What the heat map of `map` says besides its cells.
+fn map_labels(
+    source: &Source,
+    map: &Map,
+    (metric, scope): (Metric, Option<Scope>),
+    units: Units,
+    (limit, base): (f64, (f64, f64)),
+) -> Labels {
+    let factor = units.table_speed_factor();
+    let (unit, unit_factor, saturate) = match metric.quantity() {
+        Quantity::Speed => (units.table_speed(), factor, limit),
+        // A design near the edge of stability takes arbitrarily long:
+        // the colours saturate at ten times the quickest.
+        Quantity::Time => (
+            "s",
+            1.0,
+            10.0 * heatmap::value_range(map, metric).map_or(1.0, |r| r.0),
+        ),
+        Quantity::Rate => ("1/s", 1.0, f64::INFINITY),
+    };
+    let settled = scope.map_or(String::new(), |s| {
+        format!("; eigenvalues {}", scope_text(s, units))
+    });
+    Labels {
+        title: format!("{}: {}", source.name, metric.describe()),
+        subtitle: format!(
+            "{} designs, exact stable speeds (Routh-Hurwitz){settled}; {}",
+            map.cells.len(),
+            units.describe()
+        ),
+        x_label: axis_label(map.grid.x.field.name(), units),
+        y_label: axis_label(map.grid.y.field.name(), units),
+        speed_unit: unit.into(),
+        speed_factor: unit_factor,
+        base,
+        saturate,
+    }
+}
+
+/// The heat map's file in `format`, marked as explore's.
+fn draw_map(
+    map: &Map,
+    metric: Metric,
+    labels: &Labels,
+    format: MapFormat,
+    described: &str,
+) -> Result<Vec<u8>, CliError> {
+    let marker = format!("{}: {described}", csv::MARKER);
+    // Until the maps flag implausible designs, no cell is hatched.
+    let drawn = match format {
+        MapFormat::Png => heatmap::png(map, metric, labels, None, &marker),
+        MapFormat::Svg => heatmap::svg(map, metric, labels, None, &marker).map(String::into_bytes),
+    };
+    drawn.map_err(|e| CliError::Input(format!("-o: {e}")))
 }
 
 /// Runs `work` with a progress bar of `rows` rows that appears only on a

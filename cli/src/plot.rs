@@ -4,7 +4,7 @@
 use crate::{output, CliError};
 use plotters::prelude::*;
 use std::path::Path;
-use whipple_explore::chart::{self, Area};
+use whipple_explore::chart::{self, Area, Key};
 use whipple_model::hurwitz::{criteria, Interval, CRITERIA};
 use whipple_model::system::{Complex, SpeedModel};
 
@@ -33,6 +33,7 @@ pub(crate) fn with_svg(
     size: (u32, u32),
     draw: impl FnOnce(&Area) -> Result<(), CliError>,
 ) -> Result<String, CliError> {
+    chart::register_font();
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
@@ -113,43 +114,49 @@ fn eigen_panel(
         0.05,
     )?;
     let (lo, hi, ymin, ymax) = (x.start, x.end, y.start, y.end);
-    let mut chart = chart::speed_chart(area, title, x, y, unit, "eigenvalue [1/s]").map_err(draw_err)?;
-    for iv in intervals {
-        let x0 = (iv.low / factor).max(lo);
-        let x1 = iv.high.map_or(hi, |h| (h / factor).min(hi));
-        if x0 < x1 {
-            chart
-                .draw_series(std::iter::once(Rectangle::new(
-                    [(x0, ymin), (x1, ymax)],
-                    GREEN.mix(0.15).filled(),
-                )))
-                .map_err(draw_err)?
-                .label("stable")
-                .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 15, y + 5)], GREEN.mix(0.3).filled()));
-        }
+    let bands: Vec<(f64, f64)> = intervals
+        .iter()
+        .map(|iv| {
+            (
+                (iv.low / factor).max(lo),
+                iv.high.map_or(hi, |h| (h / factor).min(hi)),
+            )
+        })
+        .filter(|(x0, x1)| x0 < x1)
+        .collect();
+    let mut entries = vec![
+        (Key::Dot(BLUE), "real part".to_string()),
+        (Key::Dot(RED), "imaginary part".to_string()),
+    ];
+    if !bands.is_empty() {
+        entries.insert(0, (Key::Band(GREEN.mix(0.3)), "stable".to_string()));
     }
+    let (area, column) = chart::beside(area, &entries).map_err(draw_err)?;
+    let mut chart = chart::speed_chart(&area, title, x, y, unit, "eigenvalue [1/s]").map_err(draw_err)?;
+    let shaded = bands
+        .iter()
+        .map(|&(x0, x1)| Rectangle::new([(x0, ymin), (x1, ymax)], GREEN.mix(0.15).filled()));
+    chart.draw_series(shaded).map_err(draw_err)?;
     chart
         .draw_series(LineSeries::new([(lo, 0.0), (hi, 0.0)], BLACK.mix(0.5)))
         .map_err(draw_err)?;
     for k in 0..4 {
-        let re: Vec<(f64, f64)> = data.iter().map(|(s, z)| (*s, z[k].re)).collect();
-        let im: Vec<(f64, f64)> = data.iter().map(|(s, z)| (*s, z[k].im)).collect();
-        let s = chart
-            .draw_series(re.iter().map(|&p| Circle::new(p, 2, BLUE.filled())))
-            .map_err(draw_err)?;
-        if k == 0 {
-            s.label("real part")
-                .legend(|(x, y)| Circle::new((x + 7, y), 3, BLUE.filled()));
-        }
-        let s = chart
-            .draw_series(im.iter().map(|&p| Circle::new(p, 2, RED.filled())))
-            .map_err(draw_err)?;
-        if k == 0 {
-            s.label("imaginary part")
-                .legend(|(x, y)| Circle::new((x + 7, y), 3, RED.filled()));
-        }
+        let re = data
+            .iter()
+            .map(|(s, z)| Circle::new((*s, z[k].re), 2, BLUE.filled()));
+        chart.draw_series(re).map_err(draw_err)?;
+        let im = data
+            .iter()
+            .map(|(s, z)| Circle::new((*s, z[k].im), 2, RED.filled()));
+        chart.draw_series(im).map_err(draw_err)?;
     }
-    chart::legend(&mut chart).map_err(draw_err)
+    chart::legend_beside(&column, &chart, &entries).map_err(draw_err)
+}
+
+/// The colour of criterion `k`.
+fn criterion_colour(k: usize) -> RGBColor {
+    let (r, g, b) = Palette99::pick(k).rgb();
+    RGBColor(r, g, b)
 }
 
 /// Eigenvalues and criteria against speed, one SVG with two panels.
@@ -177,6 +184,15 @@ pub fn stability(
         let x = axis(speeds.iter().copied(), "speeds", 0.0)?;
         let (lo, hi) = (x.start, x.end);
         let title = format!("{name}: Routh-Hurwitz criteria (each / max |value|)");
+        let shown: Vec<(usize, f64)> = (0..CRITERIA.len())
+            .map(|k| (k, values.iter().map(|v| v[k].abs()).fold(0.0, f64::max)))
+            .filter(|(_, max)| *max != 0.0 && max.is_finite())
+            .collect();
+        let entries: Vec<(Key, String)> = shown
+            .iter()
+            .map(|&(k, _)| (Key::Line(criterion_colour(k)), CRITERIA[k].to_string()))
+            .collect();
+        let (bottom, column) = chart::beside(&bottom, &entries).map_err(draw_err)?;
         let mut chart = chart::speed_chart(
             &bottom,
             &title,
@@ -189,22 +205,15 @@ pub fn stability(
         chart
             .draw_series(LineSeries::new([(lo, 0.0), (hi, 0.0)], BLACK.mix(0.5)))
             .map_err(draw_err)?;
-        for (k, label) in CRITERIA.iter().enumerate() {
-            let max = values.iter().map(|v| v[k].abs()).fold(0.0, f64::max);
-            if max == 0.0 || !max.is_finite() {
-                continue;
-            }
-            let color = Palette99::pick(k).to_rgba();
+        for &(k, max) in &shown {
             chart
                 .draw_series(LineSeries::new(
                     speeds.iter().zip(&values).map(|(s, v)| (*s, v[k] / max)),
-                    color.stroke_width(2),
+                    criterion_colour(k).stroke_width(2),
                 ))
-                .map_err(draw_err)?
-                .label(*label)
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 15, y)], color.stroke_width(2)));
+                .map_err(draw_err)?;
         }
-        chart::legend(&mut chart).map_err(draw_err)
+        chart::legend_beside(&column, &chart, &entries).map_err(draw_err)
     })
 }
 

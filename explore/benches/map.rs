@@ -2,7 +2,7 @@
 //! Schwinn Varsity over trail and steer-axis tilt, on every core, and its
 //! parts: the same designs converted and their coefficients computed with
 //! no analysis (so that the kernel's share is the difference), the
-//! conversion alone, and the heat map with its PNG encoding. Also a smaller
+//! conversion alone, and the heat map with its PNG encoding (and as SVG). Also a smaller
 //! map of a bicycle with a steer spring, whose kernel is dearer, a map of
 //! the benchmark bicycle's lean-feedback gains coloured by the settling
 //! time (at one speed, and the worst over a range), and `optimize` over
@@ -42,6 +42,8 @@ fn labels(t: &Template, grid: &Grid) -> Labels {
     Labels {
         title: "schwinn-varsity: lowest stable speed".into(),
         subtitle: "benchmark".into(),
+        x_label: "c_f [in]".into(),
+        y_label: "λ [deg]".into(),
         speed_unit: "mph".into(),
         speed_factor: MPH,
         base: (t.base().get(grid.x.field), t.base().get(grid.y.field)),
@@ -77,9 +79,15 @@ fn million(c: &mut Criterion) {
     group.bench_function("cells + heat map + PNG", |b| {
         b.iter(|| {
             let map = Map::compute(&t, grid, OPTIONS, &|| {});
-            heatmap::draw(&map, Metric::MinStableSpeed, &labels(&t, &grid))
-                .png("benchmark")
-                .len()
+            heatmap::png(
+                &map,
+                Metric::MinStableSpeed,
+                &labels(&t, &grid),
+                None,
+                "benchmark",
+            )
+            .unwrap()
+            .len()
         })
     });
     group.bench_function("cells only", |b| {
@@ -103,9 +111,28 @@ fn million(c: &mut Criterion) {
     let map = Map::compute(&t, grid, OPTIONS, &|| {});
     group.bench_function("heat map + PNG of the computed map", |b| {
         b.iter(|| {
-            heatmap::draw(&map, Metric::MinStableSpeed, &labels(&t, &grid))
-                .png("benchmark")
-                .len()
+            heatmap::png(
+                &map,
+                Metric::MinStableSpeed,
+                &labels(&t, &grid),
+                None,
+                "benchmark",
+            )
+            .unwrap()
+            .len()
+        })
+    });
+    group.bench_function("heat map as SVG of the computed map", |b| {
+        b.iter(|| {
+            heatmap::svg(
+                &map,
+                Metric::MinStableSpeed,
+                &labels(&t, &grid),
+                None,
+                "benchmark",
+            )
+            .unwrap()
+            .len()
         })
     });
     group.finish();

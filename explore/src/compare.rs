@@ -2,7 +2,7 @@
 //! one speed unit, and their eigenvalues against speed overlaid in one SVG
 //! (real parts above, imaginary parts below, one colour per bicycle).
 
-use crate::chart::{draw_err, legend, speed_chart, Area, DrawError};
+use crate::chart::{beside, draw_err, legend_beside, speed_chart, Area, DrawError, Key, SpeedChart};
 use plotters::prelude::*;
 use std::fmt::Write;
 use whipple_model::hurwitz::{analyse, Hurwitz};
@@ -202,67 +202,167 @@ fn span(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
 /// A part of an eigenvalue: real or imaginary.
 type Part = fn(&Complex) -> f64;
 
-/// The overlaid eigenvalue plot as SVG text, the marker in its first line.
+/// One root of the characteristic polynomial followed through speed, while
+/// it stays real or stays complex: `(speed, root)`, complex roots by their
+/// member of positive imaginary part.
+pub type Branch = Vec<(f64, Complex)>;
+
+/// Whether `z` is real: its imaginary part is rounding.
+fn is_real(z: &Complex) -> bool {
+    z.im.abs() <= 1e-9 * (1.0 + z.norm())
+}
+
+/// The roots at one speed in a canonical order: the real ones ascending,
+/// then the upper members of the complex pairs by real part; how many are
+/// real. `None` when a root is not finite.
+fn canonical(z: &[Complex; 4]) -> Option<(Vec<Complex>, usize)> {
+    if z.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        return None;
+    }
+    let mut real: Vec<Complex> = z
+        .iter()
+        .filter(|z| is_real(z))
+        .map(|z| Complex::new(z.re, 0.0))
+        .collect();
+    let mut upper: Vec<Complex> = z.iter().filter(|z| !is_real(z) && z.im > 0.0).copied().collect();
+    real.sort_by(|a, b| a.re.total_cmp(&b.re));
+    upper.sort_by(|a, b| a.re.total_cmp(&b.re));
+    let n = real.len();
+    real.append(&mut upper);
+    Some((real, n))
+}
+
+/// The branches of a bicycle's roots through `series`: a branch ends where
+/// the number of real roots changes (two real roots meeting to become a
+/// pair, or a pair splitting), so that no line joins a real root to a
+/// complex one. Real roots keep their order between such changes (they
+/// pass only by meeting); two pairs are followed by nearness.
+pub fn branches(series: &Series) -> Vec<Branch> {
+    let mut done: Vec<Branch> = Vec::new();
+    let mut open: Vec<Branch> = Vec::new();
+    let mut real_count = usize::MAX;
+    for (v, z) in series {
+        let Some((mut roots, n)) = canonical(z) else {
+            done.append(&mut open);
+            real_count = usize::MAX;
+            continue;
+        };
+        if n != real_count || roots.len() != open.len() {
+            done.append(&mut open);
+            open = roots.iter().map(|_| Vec::new()).collect();
+            real_count = n;
+        }
+        if roots.len() == n + 2 {
+            // Two pairs: keep each with the nearer of the previous ones.
+            let last = |k: usize| open[k].last().map(|p: &(f64, Complex)| p.1);
+            if let (Some(a), Some(b)) = (last(n), last(n + 1)) {
+                let kept = (roots[n] - a).norm() + (roots[n + 1] - b).norm();
+                let swapped = (roots[n] - b).norm() + (roots[n + 1] - a).norm();
+                if swapped < kept {
+                    roots.swap(n, n + 1);
+                }
+            }
+        }
+        for (branch, root) in open.iter_mut().zip(roots) {
+            branch.push((*v, root));
+        }
+    }
+    done.append(&mut open);
+    done.retain(|b| !b.is_empty());
+    done
+}
+
+/// The overlaid eigenvalue plot as SVG text, the marker in its first line:
+/// one line per branch of roots ([`branches`]), each bicycle's stable
+/// speeds shaded in its colour, the legend beside the panels.
 pub fn plot(bicycles: &[Bicycle], series: &[Series]) -> Result<String, DrawError> {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 900)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (1000, 900)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_err)?;
+        let mut entries: Vec<(Key, String)> = bicycles
+            .iter()
+            .enumerate()
+            .map(|(k, b)| (Key::Line(colour(k)), b.name.clone()))
+            .collect();
+        entries.push((Key::Band(BLACK.mix(0.15)), "stable speeds (its colour)".into()));
         let (top, bottom) = root.split_vertically(450);
+        let lines: Vec<Vec<Branch>> = series.iter().map(branches).collect();
         let real: Part = |z| z.re;
         let imaginary: Part = |z| z.im;
-        panel(&top, "real parts", "real part [1/s]", real, bicycles, series)?;
-        panel(
-            &bottom,
-            "imaginary parts",
-            "imaginary part [1/s]",
-            imaginary,
-            bicycles,
-            series,
-        )?;
+        let panels = [
+            (&top, "real parts", "real part [1/s]", real, &entries[..]),
+            (
+                &bottom,
+                "imaginary parts",
+                "imaginary part [1/s]",
+                imaginary,
+                &[][..],
+            ),
+        ];
+        for (area, title, what, part, legend) in panels {
+            let (area, column) = beside(area, &entries)?;
+            let chart = panel(&area, (title, what), part, bicycles, &lines)?;
+            if !legend.is_empty() {
+                legend_beside(&column, &chart, legend)?;
+            }
+        }
         root.present().map_err(draw_err)?;
     }
     Ok(whipple_model::output::marked_xml(MARKER, &svg))
 }
 
-/// One panel: `part` of every eigenvalue of every bicycle against speed,
-/// the legend in the panel of real parts.
-fn panel(
-    area: &Area,
-    title: &str,
-    what: &str,
+/// One panel: `part` of every branch of every bicycle against speed (the
+/// imaginary parts of a pair both ways), over the bicycles' stable bands.
+fn panel<'a, 'b>(
+    area: &'a Area<'b>,
+    (title, what): (&str, &str),
     part: Part,
     bicycles: &[Bicycle],
-    series: &[Series],
-) -> Result<(), DrawError> {
+    lines: &[Vec<Branch>],
+) -> Result<SpeedChart<'a, 'b>, DrawError> {
     let unit = SpeedUnit::of(bicycles);
-    let with_legend = title == "real parts";
-    let x = span(series.iter().flatten().map(|p| p.0));
-    let x = match series.iter().flatten().next() {
+    let points = || lines.iter().flatten().flatten();
+    let x = span(points().map(|p| p.0));
+    let x = match points().next() {
         Some(_) => x.start.max(0.0)..x.end,
         None => x,
     };
-    let y = span(series.iter().flatten().flat_map(|(_, z)| z.iter().map(part)));
+    let imaginary = part(&Complex::new(0.0, 1.0)) != 0.0;
+    // A pair's imaginary parts are drawn both ways.
+    let y = span(points().flat_map(|(_, z)| [part(z), if imaginary { -part(z) } else { part(z) }]));
     let (lo, hi) = (x.start, x.end);
+    let (ymin, ymax) = (y.start, y.end);
     let title = format!("eigenvalues against speed: {title}");
     let mut chart = speed_chart(area, &title, x, y, unit.name(), what)?;
+    for (k, b) in bicycles.iter().enumerate() {
+        let f = unit.factor(b.units);
+        let bands = b.hurwitz.intervals.iter().filter_map(|iv| {
+            let x0 = (iv.low / f).max(lo);
+            let x1 = iv.high.map_or(hi, |h| (h / f).min(hi));
+            (x0 < x1).then(|| Rectangle::new([(x0, ymin), (x1, ymax)], colour(k).mix(0.12).filled()))
+        });
+        chart.draw_series(bands).map_err(draw_err)?;
+    }
     chart
         .draw_series(LineSeries::new([(lo, 0.0), (hi, 0.0)], BLACK.mix(0.5)))
         .map_err(draw_err)?;
-    for (k, (b, s)) in bicycles.iter().zip(series).enumerate() {
-        let c = colour(k);
-        let points = s.iter().flat_map(|(v, z)| z.iter().map(move |z| (*v, part(z))));
-        let drawn = chart
-            .draw_series(points.map(|p| Circle::new(p, 2, c.filled())))
-            .map_err(draw_err)?;
-        if with_legend {
-            drawn
-                .label(b.name.as_str())
-                .legend(move |(x, y)| Circle::new((x + 7, y), 4, c.filled()));
+    for (k, branches) in lines.iter().enumerate() {
+        let style = colour(k).stroke_width(2);
+        for branch in branches {
+            let complex = !is_real(&branch[0].1);
+            if imaginary && !complex {
+                // A real root's imaginary part is the zero line.
+                continue;
+            }
+            let signs: &[f64] = if imaginary { &[1.0, -1.0] } else { &[1.0] };
+            for sign in signs {
+                let line = branch.iter().map(|(v, z)| (*v, sign * part(z)));
+                chart
+                    .draw_series(LineSeries::new(line, style))
+                    .map_err(draw_err)?;
+            }
         }
     }
-    if with_legend {
-        legend(&mut chart)?;
-    }
-    Ok(())
+    Ok(chart)
 }

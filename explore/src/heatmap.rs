@@ -1,27 +1,63 @@
-//! A map drawn as a heat map: one block of pixels per design coloured by
-//! the metric (viridis), designs without a value in grey, axes with ticks
-//! and labels, a colour bar, and the base design marked with a cross.
+//! A map drawn as a heat map with plotters, as PNG or SVG: one block of
+//! pixels per design coloured by the metric (viridis), designs without a
+//! value in grey, implausible designs hatched, contour lines of the metric,
+//! axes labelled with the parameters' symbols and units, a colour bar with
+//! the metric's name and unit, the base design marked with a cross, and a
+//! legend below the plot, where it covers nothing.
+//!
+//! The cells are one image (in the PNG copied into the picture, in the SVG
+//! embedded as a PNG): a million rectangles would take a plotting backend
+//! seconds and an SVG hundreds of megabytes.
 
+use crate::chart::{draw_err, register_font, DrawError, FAMILY};
+use crate::contour::{contours, Field, Polyline};
 use crate::evaluate::Metric;
 use crate::map::Map;
-use crate::raster::{text_width, Picture, Rgb, BLACK, GLYPH, WHITE};
 use crate::sweep::Sweep;
+use base64::Engine;
+use plotters::coord::ranged1d::Ranged;
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// A colour.
+pub type Rgb = [u8; 3];
 
 /// The smallest side of the plotting area: small grids get bigger blocks.
 const MIN_PLOT: usize = 600;
-/// Text scale: 16-pixel glyphs.
-const SCALE: usize = 2;
-const CHAR: usize = GLYPH * SCALE;
-const LEFT: usize = 170;
-const RIGHT: usize = 250;
-const TOP: usize = 70;
-const BOTTOM: usize = 130;
+/// Left of the plot: the vertical axis's ticks and label.
+const LEFT: usize = 110;
+/// Right of the plot: the colour bar, its ticks and label.
+const RIGHT: usize = BAR_GAP + BAR_WIDTH + BAR_LABELS + 50;
+/// Above the plot: the title, the subtitle and the colour bar's top note.
+const TOP: usize = 90;
+/// Below the plot: the horizontal axis's ticks and label, and the legend.
+const BOTTOM: usize = 150;
+/// The label areas of the axes.
+const X_AREA: usize = 60;
+const Y_AREA: usize = 90;
+const BAR_GAP: usize = 30;
 const BAR_WIDTH: usize = 24;
+/// The colour bar's tick labels.
+const BAR_LABELS: usize = 70;
+/// Bands the colour bar is drawn in.
+const BANDS: usize = 128;
+/// About this many contour levels (and colour-bar ticks).
+const LEVELS: usize = 12;
+/// The size of the axes' text, and of the title.
+const TEXT: f64 = 17.0;
+const TITLE: f64 = 22.0;
+/// Hatched pixels of implausible cells: every eighth diagonal, two wide.
+const HATCH: usize = 8;
 
 /// Designs that have no value of the metric (never stable, no such crossing).
 pub const NO_VALUE: Rgb = [205, 205, 205];
 /// Designs whose values are out of range or overflow.
 pub const INVALID: Rgb = [110, 70, 70];
+/// The colour an SVG's cells are drawn in first, to be replaced by their
+/// image: no colour of the picture is this one.
+const PLACEHOLDER: Rgb = [1, 2, 3];
 
 /// What the picture says besides the cells.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,6 +66,11 @@ pub struct Labels {
     pub title: String,
     /// The second line (units, base design).
     pub subtitle: String,
+    /// The horizontal axis's label: symbol and unit, as
+    /// [`whipple_model::describe::axis_label`] gives it (`c_f [in]`).
+    pub x_label: String,
+    /// The vertical axis's label (`λ [deg]`).
+    pub y_label: String,
     /// The unit of the metric's values (mph, m/s; s for times, 1/s for rates).
     pub speed_unit: String,
     /// Base units per that unit (1 for times and rates).
@@ -40,6 +81,10 @@ pub struct Labels {
     /// stable only at absurd speeds would otherwise flatten the scale.
     pub saturate: f64,
 }
+
+/// Which cells are implausible designs (one flag per cell of the map, in
+/// its order), when known: they are hatched and counted in the legend.
+pub type Implausible<'a> = Option<&'a [bool]>;
 
 /// viridis at 0, 0.1, ..., 1.
 const VIRIDIS: [Rgb; 11] = [
@@ -77,32 +122,42 @@ pub fn value_range(map: &Map, metric: Metric) -> Option<(f64, f64)> {
     (lo <= hi).then_some((lo, hi))
 }
 
-/// About `target` round values in `[lo, hi]`, and their decimals.
-fn ticks(lo: f64, hi: f64, target: f64) -> (Vec<f64>, usize) {
-    let raw = (hi - lo) / target;
-    let power = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * power)
-        .find(|s| *s >= raw)
-        .unwrap_or(10.0 * power);
-    let decimals = (-step.log10().floor()).max(0.0) as usize;
-    let first = (lo / step).ceil() as i64;
-    let last = (hi / step).floor() as i64;
-    ((first..=last).map(|k| k as f64 * step).collect(), decimals)
+/// The colour scale: its ends (base units), whether any design has a value
+/// and whether the top is saturated.
+#[derive(Clone, Copy)]
+struct Scale {
+    lo: f64,
+    hi: f64,
+    any: bool,
+    clipped: bool,
 }
 
-fn label(v: f64, decimals: usize) -> String {
-    let s = format!("{v:.decimals$}");
-    // No "-0" or "-0.0".
-    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
-        s.trim_start_matches('-').to_string()
-    } else {
-        s
+impl Scale {
+    fn of(map: &Map, metric: Metric, saturate: f64) -> Scale {
+        let range = value_range(map, metric);
+        let clipped = range.is_some_and(|(lo, hi)| hi > saturate && lo < saturate);
+        let range = range.map(|(lo, hi)| if clipped { (lo, saturate) } else { (lo, hi) });
+        // A single value gets a band around it.
+        let (lo, hi) = match range {
+            Some((lo, hi)) if hi > lo => (lo, hi),
+            Some((v, _)) => (v - 0.5 * v.abs().max(1e-9), v + 0.5 * v.abs().max(1e-9)),
+            None => (0.0, 1.0),
+        };
+        Scale {
+            lo,
+            hi,
+            any: range.is_some(),
+            clipped,
+        }
+    }
+
+    fn colour(&self, v: f64) -> Rgb {
+        viridis((v - self.lo) / (self.hi - self.lo))
     }
 }
 
 /// The pixel block of the plotting area and the size of each cell.
+#[derive(Clone, Copy)]
 struct Layout {
     kx: usize,
     ky: usize,
@@ -123,115 +178,213 @@ impl Layout {
         }
     }
 
-    /// The pixel column of the centre of the cells at `v` on `x`.
-    fn x(&self, sweep: &Sweep, v: f64) -> i64 {
-        let f = sweep.fraction(v) * (sweep.steps - 1) as f64;
-        LEFT as i64 + ((f + 0.5) * self.kx as f64).floor() as i64
-    }
-
-    /// The pixel row of the centre of the cells at `v` on `y` (upwards).
-    fn y(&self, sweep: &Sweep, v: f64) -> i64 {
-        let f = sweep.fraction(v) * (sweep.steps - 1) as f64;
-        (TOP + self.height) as i64 - 1 - ((f + 0.5) * self.ky as f64).floor() as i64
+    /// The whole picture.
+    fn size(&self) -> (u32, u32) {
+        (
+            (LEFT + self.width + RIGHT) as u32,
+            (TOP + self.height + BOTTOM) as u32,
+        )
     }
 }
 
-/// Draws the map coloured by `metric`.
-pub fn draw(map: &Map, metric: Metric, labels: &Labels) -> Picture {
-    let layout = Layout::of(map);
-    let mut pic = Picture::new(LEFT + layout.width + RIGHT, TOP + layout.height + BOTTOM);
-    let range = value_range(map, metric);
-    let clipped = range.is_some_and(|(lo, hi)| hi > labels.saturate && lo < labels.saturate);
-    let range = range.map(|(lo, hi)| if clipped { (lo, labels.saturate) } else { (lo, hi) });
-    // The colour scale's ends: a single value gets a band around it.
-    let (lo, hi) = match range {
-        Some((lo, hi)) if hi > lo => (lo, hi),
-        Some((v, _)) => (v - 0.5 * v.abs().max(1e-9), v + 0.5 * v.abs().max(1e-9)),
-        None => (0.0, 1.0),
-    };
-    let (nx, ny) = (map.grid.x.steps, map.grid.y.steps);
-    for j in 0..ny {
-        let py = (TOP + (ny - 1 - j) * layout.ky) as i64;
-        for i in 0..nx {
-            let colour = match map.at(i, j) {
-                Ok(s) => metric
-                    .value(s)
-                    .map_or(NO_VALUE, |v| viridis((v - lo) / (hi - lo))),
-                Err(_) => INVALID,
-            };
-            let px = (LEFT + i * layout.kx) as i64;
-            pic.fill(px, py, layout.kx as i64, layout.ky as i64, colour);
+/// Where a picture of `map` puts its cells: the pixel block `(left, top,
+/// width, height)`, each cell an equal block of it, the first row at the
+/// bottom.
+pub fn cell_block(map: &Map) -> (usize, usize, usize, usize) {
+    let l = Layout::of(map);
+    (LEFT, TOP, l.width, l.height)
+}
+
+/// The size of a picture of `map` in pixels.
+pub fn size(map: &Map) -> (u32, u32) {
+    Layout::of(map).size()
+}
+
+/// The axis of `sweep` from the outer edge of its first cell to that of its last.
+fn edges(sweep: &Sweep) -> std::ops::Range<f64> {
+    let half = 0.5 * (sweep.to - sweep.from) / (sweep.steps - 1) as f64;
+    (sweep.from - half)..(sweep.to + half)
+}
+
+/// Everything drawn, computed once for either format.
+struct Plan<'a> {
+    map: &'a Map,
+    metric: Metric,
+    labels: &'a Labels,
+    layout: Layout,
+    scale: Scale,
+    /// The contour levels, in the metric's unit.
+    levels: Vec<f64>,
+    /// Their lines, in the axes' values.
+    lines: Vec<Polyline>,
+    implausible: usize,
+}
+
+impl<'a> Plan<'a> {
+    fn new(map: &'a Map, metric: Metric, labels: &'a Labels, implausible: Implausible) -> Plan<'a> {
+        let layout = Layout::of(map);
+        let scale = Scale::of(map, metric, labels.saturate);
+        let f = labels.speed_factor;
+        let levels = match scale.any {
+            true => RangedCoordf64::from(scale.lo / f..scale.hi / f).key_points(LEVELS),
+            false => Vec::new(),
+        };
+        let lines = contour_lines(map, metric, &levels, f, layout);
+        Plan {
+            map,
+            metric,
+            labels,
+            layout,
+            scale,
+            levels,
+            lines,
+            implausible: implausible.map_or(0, |m| m.iter().filter(|b| **b).count()),
         }
     }
-    pic.frame(
-        LEFT as i64 - 1,
-        TOP as i64 - 1,
-        layout.width as i64 + 2,
-        layout.height as i64 + 2,
-        BLACK,
-    );
-    axes(&mut pic, map, &layout);
-    base_marker(&mut pic, map, &layout, labels.base);
-    colour_bar(
-        &mut pic,
-        &layout,
-        (lo, hi),
-        range.is_some(),
-        clipped,
-        metric,
-        labels,
-    );
-    titles(&mut pic, labels);
-    legend(&mut pic, map, metric, &layout, labels);
-    pic
 }
 
-fn axes(pic: &mut Picture, map: &Map, layout: &Layout) {
+/// The contour lines of the metric at `levels` (its unit; `f` base units
+/// each), in the axes' values, each thinned to points a pixel apart.
+fn contour_lines(map: &Map, metric: Metric, levels: &[f64], f: f64, layout: Layout) -> Vec<Polyline> {
+    let [a, b, ..] = levels else {
+        return Vec::new();
+    };
+    let values: Vec<f64> = map
+        .cells
+        .iter()
+        .map(|c| c.as_ref().ok().and_then(|s| metric.value(s)).unwrap_or(f64::NAN))
+        .collect();
     let (x, y) = (&map.grid.x, &map.grid.y);
-    let bottom = (TOP + layout.height) as i64;
-    let (xt, xd) = ticks(x.from, x.to, (layout.width / 120).max(2) as f64);
-    for v in xt {
-        let px = layout.x(x, v);
-        pic.fill(px, bottom, 1, 8, BLACK);
-        let text = label(v, xd);
-        let w = text_width(&text, SCALE) as i64;
-        pic.text(px - w / 2, bottom + 12, &text, SCALE, BLACK, false);
+    let field = Field {
+        nx: x.steps,
+        ny: y.steps,
+        values: &values,
+    };
+    let base: Vec<f64> = levels.iter().map(|l| l * f).collect();
+    let at = |s: &Sweep, t: f64| s.from + (s.to - s.from) * t / (s.steps - 1) as f64;
+    let (kx, ky) = (layout.kx as f64, layout.ky as f64);
+    contours(field, &base, 2.0 * (b - a) * f)
+        .into_iter()
+        .flatten()
+        .map(|line| {
+            let mut kept: Polyline = Vec::with_capacity(line.len());
+            let last = line.len() - 1;
+            for (k, &(i, j)) in line.iter().enumerate() {
+                let near = kept.last().is_some_and(|&(pi, pj): &(f64, f64)| {
+                    ((i - pi) * kx).abs() + ((j - pj) * ky).abs() < 1.0
+                });
+                if !near || k == last {
+                    kept.push((i, j));
+                }
+            }
+            kept.into_iter().map(|(i, j)| (at(x, i), at(y, j))).collect()
+        })
+        .collect()
+}
+
+/// The cells as an RGB image of the plotting area, rows from the top.
+fn cells(plan: &Plan, implausible: Implausible) -> Vec<u8> {
+    let Layout {
+        kx,
+        ky,
+        width,
+        height,
+    } = plan.layout;
+    let (nx, ny) = (plan.map.grid.x.steps, plan.map.grid.y.steps);
+    let mut rgb = vec![0u8; 3 * width * height];
+    for (r, band) in rgb.chunks_mut(3 * width * ky).enumerate() {
+        let j = ny - 1 - r;
+        let (first, rest) = band.split_at_mut(3 * width);
+        for i in 0..nx {
+            let colour = match plan.map.at(i, j) {
+                Ok(s) => plan.metric.value(s).map_or(NO_VALUE, |v| plan.scale.colour(v)),
+                Err(_) => INVALID,
+            };
+            for p in first[3 * i * kx..3 * (i + 1) * kx].chunks_mut(3) {
+                p.copy_from_slice(&colour);
+            }
+        }
+        for row in rest.chunks_mut(3 * width) {
+            row.copy_from_slice(first);
+        }
+        if let Some(mask) = implausible {
+            hatch(band, (r, j), (nx, kx, width), mask);
+        }
     }
-    let name = x.field.name();
-    let w = text_width(name, SCALE) as i64;
-    pic.text(
-        LEFT as i64 + layout.width as i64 / 2 - w / 2,
-        bottom + 12 + CHAR as i64 + 10,
-        name,
-        SCALE,
-        BLACK,
-        false,
-    );
-    let (yt, yd) = ticks(y.from, y.to, (layout.height / 90).max(2) as f64);
-    for v in yt {
-        let py = layout.y(y, v);
-        pic.fill(LEFT as i64 - 9, py, 8, 1, BLACK);
-        let text = label(v, yd);
-        let w = text_width(&text, SCALE) as i64;
-        pic.text(
-            LEFT as i64 - 14 - w,
-            py - CHAR as i64 / 2,
-            &text,
-            SCALE,
-            BLACK,
-            false,
-        );
+    rgb
+}
+
+/// Hatches the implausible cells of row `j` (band `r` from the top).
+fn hatch(band: &mut [u8], (r, j): (usize, usize), (nx, kx, width): (usize, usize, usize), mask: &[bool]) {
+    let ky = band.len() / (3 * width);
+    for i in (0..nx).filter(|&i| mask[j * nx + i]) {
+        for dy in 0..ky {
+            for px in i * kx..(i + 1) * kx {
+                if (px + r * ky + dy) % HATCH < 2 {
+                    let at = 3 * (dy * width + px);
+                    let p = &mut band[at..at + 3];
+                    // Dark lines on light cells, light ones on dark cells.
+                    let light = 3 * p[0] as u32 + 6 * p[1] as u32 + p[2] as u32 > 1400;
+                    p.copy_from_slice(if light { &[0, 0, 0] } else { &[255, 255, 255] });
+                }
+            }
+        }
     }
-    let name = y.field.name();
-    let w = text_width(name, SCALE) as i64;
-    pic.text(
-        12,
-        TOP as i64 + layout.height as i64 / 2 + w / 2,
-        name,
-        SCALE,
-        BLACK,
-        true,
+}
+
+fn style(size: f64) -> TextStyle<'static> {
+    (FAMILY, size).into_font().color(&BLACK)
+}
+
+/// Draws everything but the background and the cells on `root`, whose
+/// plotting area is the block of [`Layout`] at (`LEFT`, `TOP`).
+fn render<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plan: &Plan) -> Result<(), DrawError> {
+    let Layout { width, height, .. } = plan.layout;
+    let (x, y) = (&plan.map.grid.x, &plan.map.grid.y);
+    let area = root.clone().shrink(
+        ((LEFT - Y_AREA) as i32, TOP as i32),
+        ((Y_AREA + width) as u32, (height + X_AREA) as u32),
     );
+    let mut chart = ChartBuilder::on(&area)
+        .x_label_area_size(X_AREA as u32)
+        .y_label_area_size(Y_AREA as u32)
+        .build_cartesian_2d(edges(x), edges(y))
+        .map_err(draw_err)?;
+    debug_assert_eq!(
+        chart.plotting_area().get_pixel_range(),
+        (
+            LEFT as i32..(LEFT + width) as i32,
+            TOP as i32..(TOP + height) as i32
+        )
+    );
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(plan.labels.x_label.as_str())
+        .y_desc(plan.labels.y_label.as_str())
+        .label_style(style(TEXT))
+        .axis_desc_style(style(TEXT))
+        .x_labels((width / 90).max(3))
+        .y_labels((height / 70).max(3))
+        .draw()
+        .map_err(draw_err)?;
+    let line = BLACK.mix(0.55).stroke_width(1);
+    chart
+        .draw_series(plan.lines.iter().map(|l| PathElement::new(l.clone(), line)))
+        .map_err(draw_err)?;
+    let frame = [
+        (LEFT as i32 - 1, TOP as i32 - 1),
+        ((LEFT + width) as i32, (TOP + height) as i32),
+    ];
+    root.draw(&Rectangle::new(frame, BLACK)).map_err(draw_err)?;
+    if inside(plan.map, plan.labels.base) {
+        let (bx, by) = plan.labels.base;
+        let centre = chart.backend_coord(&(bx, by));
+        cross(root, centre, 10).map_err(draw_err)?;
+    }
+    colour_bar(root, plan)?;
+    titles(root, plan.labels)?;
+    legend(root, plan)
 }
 
 /// Whether the base design `(x, y)` lies inside the map.
@@ -240,88 +393,119 @@ fn inside(map: &Map, (x, y): (f64, f64)) -> bool {
     within(&map.grid.x, x) && within(&map.grid.y, y)
 }
 
-/// A cross at the base design, black on a white outline, when it is inside the map.
-fn base_marker(pic: &mut Picture, map: &Map, layout: &Layout, (bx, by): (f64, f64)) {
-    if !inside(map, (bx, by)) {
-        return;
+/// A cross of arms `arm` at pixel `(x, y)`, black on a white outline.
+fn cross<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    (x, y): (i32, i32),
+    arm: i32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    for (colour, a, w) in [(WHITE, arm + 1, 2), (BLACK, arm, 1)] {
+        root.draw(&Rectangle::new([(x - a, y - w), (x + a, y + w)], colour.filled()))?;
+        root.draw(&Rectangle::new([(x - w, y - a), (x + w, y + a)], colour.filled()))?;
     }
-    let (px, py) = (layout.x(&map.grid.x, bx), layout.y(&map.grid.y, by));
-    const ARM: i64 = 10;
-    pic.fill(px - ARM - 1, py - 2, 2 * ARM + 3, 5, WHITE);
-    pic.fill(px - 2, py - ARM - 1, 5, 2 * ARM + 3, WHITE);
-    pic.fill(px - ARM, py - 1, 2 * ARM + 1, 3, BLACK);
-    pic.fill(px - 1, py - ARM, 3, 2 * ARM + 1, BLACK);
+    Ok(())
 }
 
-fn colour_bar(
-    pic: &mut Picture,
-    layout: &Layout,
-    (lo, hi): (f64, f64),
-    any: bool,
-    clipped: bool,
-    metric: Metric,
-    labels: &Labels,
-) {
-    let x0 = (LEFT + layout.width + 30) as i64;
-    let (top, h) = (TOP as i64, layout.height as i64);
-    if any {
-        for k in 0..h {
-            let t = 1.0 - k as f64 / (h - 1).max(1) as f64;
-            pic.fill(x0, top + k, BAR_WIDTH as i64, 1, viridis(t));
-        }
+/// The colour bar right of the plot: the scale in the metric's unit, a
+/// line at each contour level, the top marked when it saturates.
+fn colour_bar<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plan: &Plan) -> Result<(), DrawError> {
+    let (scale, labels) = (plan.scale, plan.labels);
+    let height = plan.layout.height;
+    let x0 = LEFT + plan.layout.width + BAR_GAP;
+    let area = root.clone().shrink(
+        (x0 as i32, TOP as i32),
+        ((BAR_WIDTH + BAR_LABELS) as u32, height as u32),
+    );
+    let f = labels.speed_factor;
+    let (lo, hi) = (scale.lo / f, scale.hi / f);
+    let mut bar = ChartBuilder::on(&area)
+        .right_y_label_area_size(BAR_LABELS as u32)
+        .build_cartesian_2d(0.0..1.0, lo..hi)
+        .map_err(draw_err)?;
+    let mut mesh = bar.configure_mesh();
+    mesh.disable_mesh().disable_x_axis().label_style(style(TEXT));
+    if scale.any {
+        mesh.y_labels(LEVELS);
     } else {
-        pic.fill(x0, top, BAR_WIDTH as i64, h, NO_VALUE);
+        mesh.disable_y_axis();
     }
-    pic.frame(x0 - 1, top - 1, BAR_WIDTH as i64 + 2, h + 2, BLACK);
-    if any {
-        let f = labels.speed_factor;
-        let (t, d) = ticks(lo / f, hi / f, (layout.height / 90).max(2) as f64);
-        let at = |v: f64| top + h - 1 - (((v * f - lo) / (hi - lo)) * (h - 1) as f64).round() as i64;
-        let mut marks: Vec<(i64, String)> = t.into_iter().map(|v| (at(v), label(v, d))).collect();
-        if clipped {
-            // The top says that it stands for that speed and above.
-            marks.retain(|(py, _)| *py > top + CHAR as i64);
-            marks.push((top, format!("{}+", label(hi / f, d))));
-        }
-        for (py, text) in marks {
-            pic.fill(x0 + BAR_WIDTH as i64, py, 6, 1, BLACK);
-            pic.text(
-                x0 + BAR_WIDTH as i64 + 10,
-                py - CHAR as i64 / 2,
-                &text,
-                SCALE,
-                BLACK,
-                false,
-            );
-        }
-    }
-    let text = format!("{} [{}]", metric.describe(), labels.speed_unit);
-    let w = text_width(&text, SCALE) as i64;
-    pic.text(
-        x0 + BAR_WIDTH as i64 + 10 + 7 * CHAR as i64 + 14,
-        top + h / 2 + w / 2,
-        &text,
-        SCALE,
+    mesh.draw().map_err(draw_err)?;
+    let bands = (0..BANDS).map(|k| {
+        let (a, b) = (k as f64 / BANDS as f64, (k + 1) as f64 / BANDS as f64);
+        let colour = if scale.any {
+            viridis(0.5 * (a + b))
+        } else {
+            NO_VALUE
+        };
+        let [r, g, b2] = colour;
+        Rectangle::new(
+            [(0.0, lo + a * (hi - lo)), (1.0, lo + b * (hi - lo))],
+            RGBColor(r, g, b2).filled(),
+        )
+    });
+    bar.draw_series(bands).map_err(draw_err)?;
+    bar.draw_series(
+        plan.levels
+            .iter()
+            .map(|&v| PathElement::new([(0.0, v), (1.0, v)], BLACK.mix(0.55))),
+    )
+    .map_err(draw_err)?;
+    let (px, py) = (x0 as i32, TOP as i32);
+    root.draw(&Rectangle::new(
+        [(px - 1, py - 1), (px + BAR_WIDTH as i32, py + height as i32)],
         BLACK,
-        true,
-    );
+    ))
+    .map_err(draw_err)?;
+    // Read upwards, as the vertical axis's label is.
+    let name = format!("{} [{}]", plan.metric.describe(), labels.speed_unit);
+    let upwards = style(TEXT)
+        .transform(FontTransform::Rotate270)
+        .pos(Pos::new(HPos::Center, VPos::Top));
+    let centre = (px + (BAR_WIDTH + BAR_LABELS + 10) as i32, py + height as i32 / 2);
+    root.draw(&Text::new(name, centre, upwards)).map_err(draw_err)?;
+    if scale.clipped {
+        let note = format!("top: {} {} and above", label(hi), labels.speed_unit);
+        let at = Pos::new(HPos::Left, VPos::Bottom);
+        root.draw(&Text::new(note, (px, py - 6), style(14.0).pos(at)))
+            .map_err(draw_err)?;
+    }
+    Ok(())
 }
 
-fn titles(pic: &mut Picture, labels: &Labels) {
-    pic.text(LEFT as i64, 14, &labels.title, SCALE, BLACK, false);
-    pic.text(
-        LEFT as i64,
-        14 + CHAR as i64 + 10,
-        &labels.subtitle,
-        1,
-        BLACK,
-        false,
-    );
+/// A value as a colour-bar note prints it: at most four decimals, no `-0`.
+fn label(v: f64) -> String {
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.into()
+    }
 }
 
-/// Swatches for the cells without a value and the invalid ones (those
-/// present), and the base design's cross, wrapped to the picture's width.
-fn legend(pic: &mut Picture, map: &Map, metric: Metric, layout: &Layout, labels: &Labels) {
+fn titles<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, labels: &Labels) -> Result<(), DrawError> {
+    root.draw(&Text::new(labels.title.clone(), (LEFT as i32, 14), style(TITLE)))
+        .map_err(draw_err)?;
+    root.draw(&Text::new(
+        labels.subtitle.clone(),
+        (LEFT as i32, 46),
+        style(14.0),
+    ))
+    .map_err(draw_err)
+}
+
+/// What a legend entry shows before its text.
+enum Key {
+    Swatch(Rgb),
+    Hatched,
+    Cross,
+    Line,
+    Nothing,
+}
+
+/// The legend's entries.
+fn entries(plan: &Plan) -> Vec<(Key, String)> {
+    let (map, metric) = (plan.map, plan.metric);
     let no_value = match metric {
         Metric::MinStableSpeed | Metric::StableWidth => "never stable",
         Metric::Weave => "no weave speed",
@@ -329,36 +513,190 @@ fn legend(pic: &mut Picture, map: &Map, metric: Metric, layout: &Layout, labels:
         Metric::SettlingTime => "not stable throughout",
         Metric::MaxRealPart => "no eigenvalues",
     };
-    let mut entries: Vec<(Option<Rgb>, String)> = Vec::new();
-    let blank = map
-        .cells
-        .iter()
-        .filter(|c| c.as_ref().is_ok_and(|s| metric.value(s).is_none()))
-        .count();
+    let mut entries = Vec::new();
+    let count = |f: &dyn Fn(&crate::evaluate::Outcome) -> bool| map.cells.iter().filter(|c| f(c)).count();
+    let blank = count(&|c| c.as_ref().is_ok_and(|s| metric.value(s).is_none()));
     if blank > 0 {
-        entries.push((Some(NO_VALUE), format!("{no_value} ({blank})")));
+        entries.push((Key::Swatch(NO_VALUE), format!("{no_value} ({blank})")));
     }
-    let invalid = map.cells.iter().filter(|c| c.is_err()).count();
+    let invalid = count(&|c| c.is_err());
     if invalid > 0 {
-        entries.push((Some(INVALID), format!("invalid parameters ({invalid})")));
+        entries.push((Key::Swatch(INVALID), format!("invalid parameters ({invalid})")));
     }
-    entries.push(match inside(map, labels.base) {
-        true => (None, "+ base design".into()),
-        false => (None, "base design outside the map".into()),
+    if plan.implausible > 0 {
+        entries.push((Key::Hatched, format!("implausible design ({})", plan.implausible)));
+    }
+    if let [a, b, ..] = plan.levels[..] {
+        if !plan.lines.is_empty() {
+            let step = label(b - a);
+            entries.push((
+                Key::Line,
+                format!("contours every {step} {}", plan.labels.speed_unit),
+            ));
+        }
+    }
+    entries.push(match inside(map, plan.labels.base) {
+        true => (Key::Cross, "base design".into()),
+        false => (Key::Nothing, "base design outside the map".into()),
     });
-    let (c, margin) = (CHAR as i64, 12);
-    let (mut x, mut y) = (margin, (TOP + layout.height) as i64 + 70);
-    for (colour, text) in entries {
-        let swatch = if colour.is_some() { c + 8 } else { 0 };
-        let width = swatch + text_width(&text, SCALE) as i64;
-        if x > margin && x + width > pic.width as i64 - margin {
-            (x, y) = (margin, y + c + 10);
+    entries
+}
+
+/// The legend below the plot, wrapped to the picture's width.
+fn legend<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plan: &Plan) -> Result<(), DrawError> {
+    const KEY: i32 = 18;
+    let (width, _) = plan.layout.size();
+    let margin = 12;
+    let (mut x, mut y) = (margin, (TOP + plan.layout.height + X_AREA + 24) as i32);
+    for (key, text) in entries(plan) {
+        let keyed = if matches!(key, Key::Nothing) { 0 } else { KEY + 8 };
+        let (w, _) = root.estimate_text_size(&text, &style(TEXT)).map_err(draw_err)?;
+        let span = keyed + w as i32;
+        if x > margin && x + span > width as i32 - margin {
+            (x, y) = (margin, y + KEY + 14);
         }
-        if let Some(colour) = colour {
-            pic.fill(x, y, c, c, colour);
-            pic.frame(x, y, c, c, BLACK);
-        }
-        pic.text(x + swatch, y, &text, SCALE, BLACK, false);
-        x += width + 30;
+        let square = [(x, y), (x + KEY, y + KEY)];
+        let result = match key {
+            Key::Swatch([r, g, b]) => root
+                .draw(&Rectangle::new(square, RGBColor(r, g, b).filled()))
+                .and_then(|_| root.draw(&Rectangle::new(square, BLACK))),
+            Key::Hatched => hatched_key(root, square),
+            Key::Cross => cross(root, (x + KEY / 2, y + KEY / 2), KEY / 2),
+            Key::Line => root.draw(&PathElement::new(
+                [(x, y + KEY / 2), (x + KEY, y + KEY / 2)],
+                BLACK.mix(0.55),
+            )),
+            Key::Nothing => Ok(()),
+        };
+        result.map_err(draw_err)?;
+        root.draw(&Text::new(text, (x + keyed, y + 1), style(TEXT)))
+            .map_err(draw_err)?;
+        x += span + 30;
     }
+    Ok(())
+}
+
+/// The legend's key of implausible cells: a mid colour, hatched.
+fn hatched_key<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    [(x0, y0), (x1, y1)]: [(i32, i32); 2],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let [r, g, b] = viridis(0.5);
+    root.draw(&Rectangle::new([(x0, y0), (x1, y1)], RGBColor(r, g, b).filled()))?;
+    for k in (-(y1 - y0)..(x1 - x0)).step_by(HATCH) {
+        // The diagonal x - x0 + y - y0 = k + (y1 - y0), clipped to the square.
+        let s = k + (y1 - y0);
+        let a = (x0 + s.min(x1 - x0), y0 + (s - (x1 - x0)).max(0));
+        let b = (x0 + (s - (y1 - y0)).max(0), y0 + s.min(y1 - y0));
+        root.draw(&PathElement::new([a, b], WHITE.stroke_width(2)))?;
+    }
+    root.draw(&Rectangle::new([(x0, y0), (x1, y1)], BLACK))
+}
+
+/// The map coloured by `metric` as a PNG file with a `Software` text chunk
+/// `software`.
+pub fn png(
+    map: &Map,
+    metric: Metric,
+    labels: &Labels,
+    implausible: Implausible,
+    software: &str,
+) -> Result<Vec<u8>, DrawError> {
+    check(map, implausible)?;
+    register_font();
+    let plan = Plan::new(map, metric, labels, implausible);
+    let (w, h) = plan.layout.size();
+    let mut rgb = vec![255u8; 3 * w as usize * h as usize];
+    // The cells, straight into the picture: plotters draws the rest over them.
+    let image = cells(&plan, implausible);
+    let row = 3 * plan.layout.width;
+    for (k, src) in image.chunks(row).enumerate() {
+        let at = 3 * ((TOP + k) * w as usize + LEFT);
+        rgb[at..at + row].copy_from_slice(src);
+    }
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+        render(&root, &plan)?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(encode(&rgb, (w, h), Some(software)))
+}
+
+/// The map coloured by `metric` as an SVG document headed by `marker`; its
+/// cells are one embedded PNG image.
+pub fn svg(
+    map: &Map,
+    metric: Metric,
+    labels: &Labels,
+    implausible: Implausible,
+    marker: &str,
+) -> Result<String, DrawError> {
+    check(map, implausible)?;
+    register_font();
+    let plan = Plan::new(map, metric, labels, implausible);
+    let Layout { width, height, .. } = plan.layout;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, plan.layout.size()).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_err)?;
+        let [r, g, b] = PLACEHOLDER;
+        let block = [
+            (LEFT as i32, TOP as i32),
+            ((LEFT + width) as i32, (TOP + height) as i32),
+        ];
+        root.draw(&Rectangle::new(block, RGBColor(r, g, b).filled()))
+            .map_err(draw_err)?;
+        render(&root, &plan)?;
+        root.present().map_err(draw_err)?;
+    }
+    let png = encode(&cells(&plan, implausible), (width as u32, height as u32), None);
+    let image = format!(
+        r#"<image x="{LEFT}" y="{TOP}" width="{width}" height="{height}" image-rendering="optimizeSpeed" preserveAspectRatio="none" href="data:image/png;base64,{}"/>"#,
+        base64::engine::general_purpose::STANDARD.encode(png)
+    );
+    let svg = replace_placeholder(&svg, &image)
+        .ok_or_else(|| draw_err("the cells' place in the SVG was not found"))?;
+    Ok(whipple_model::output::marked_xml(marker, &svg))
+}
+
+/// `svg` with the rectangle filled with [`PLACEHOLDER`] replaced by `element`.
+fn replace_placeholder(svg: &str, element: &str) -> Option<String> {
+    let [r, g, b] = PLACEHOLDER;
+    let fill = format!("fill=\"#{r:02X}{g:02X}{b:02X}\"");
+    let at = svg.find(&fill).or_else(|| svg.find(&fill.to_lowercase()))?;
+    let start = svg[..at].rfind("<rect")?;
+    let end = at + svg[at..].find("/>")? + 2;
+    Some(format!("{}{element}{}", &svg[..start], &svg[end..]))
+}
+
+/// A mask of another length than the map is a caller's error, said here
+/// rather than as a panic in the middle of drawing.
+fn check(map: &Map, implausible: Implausible) -> Result<(), DrawError> {
+    match implausible {
+        Some(m) if m.len() != map.cells.len() => Err(draw_err(format!(
+            "{} implausibility flags for {} designs",
+            m.len(),
+            map.cells.len()
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// The PNG file of an RGB image, with a `Software` text chunk when given.
+fn encode(rgb: &[u8], (w, h): (u32, u32), software: Option<&str>) -> Vec<u8> {
+    let mut out = Vec::new();
+    {
+        let mut encoder = png::Encoder::new(&mut out, w, h);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder.set_compression(png::Compression::Fast);
+        if let Some(software) = software {
+            encoder
+                .add_text_chunk("Software".into(), software.into())
+                .expect("a Latin-1 keyword and text");
+        }
+        let mut writer = encoder.write_header().expect("writing to memory");
+        writer.write_image_data(rgb).expect("writing to memory");
+    }
+    out
 }

@@ -24,12 +24,12 @@
 
 pub mod chart;
 pub mod compare;
+pub mod contour;
 pub mod csv;
 pub mod evaluate;
 pub mod file;
 pub mod heatmap;
 pub mod map;
 pub mod optimize;
-pub mod raster;
 pub mod settling;
 pub mod sweep;

@@ -112,13 +112,18 @@ pub fn viridis(t: f64) -> Rgb {
 
 /// The range of the metric's values over the map (base units), if any.
 pub fn value_range(map: &Map, metric: Metric) -> Option<(f64, f64)> {
-    let (lo, hi) = map
-        .cells
-        .iter()
-        .filter_map(|c| c.as_ref().ok().and_then(|s| metric.value(s)))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
+    range_of(
+        map.cells
+            .iter()
+            .filter_map(|c| c.as_ref().ok().and_then(|s| metric.value(s))),
+    )
+}
+
+/// The range of `values` (NaN passed over), if there is one.
+fn range_of(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    });
     (lo <= hi).then_some((lo, hi))
 }
 
@@ -133,8 +138,8 @@ struct Scale {
 }
 
 impl Scale {
-    fn of(map: &Map, metric: Metric, saturate: f64) -> Scale {
-        let range = value_range(map, metric);
+    fn of(values: &[f64], saturate: f64) -> Scale {
+        let range = range_of(values.iter().copied());
         let clipped = range.is_some_and(|(lo, hi)| hi > saturate && lo < saturate);
         let range = range.map(|(lo, hi)| if clipped { (lo, saturate) } else { (lo, hi) });
         // A single value gets a band around it.
@@ -151,10 +156,23 @@ impl Scale {
         }
     }
 
-    fn colour(&self, v: f64) -> Rgb {
-        viridis((v - self.lo) / (self.hi - self.lo))
+    /// The colours of the scale, finely enough stepped that a step is
+    /// invisible: a table, as a million cells take a second otherwise.
+    fn table(&self) -> Vec<Rgb> {
+        (0..COLOURS)
+            .map(|k| viridis(k as f64 / (COLOURS - 1) as f64))
+            .collect()
+    }
+
+    /// The index into [`Scale::table`] of `v`.
+    fn index(&self, v: f64) -> usize {
+        let t = ((v - self.lo) / (self.hi - self.lo)).clamp(0.0, 1.0);
+        (t * (COLOURS - 1) as f64).round() as usize
     }
 }
+
+/// Steps of the colour table.
+const COLOURS: usize = 1024;
 
 /// The pixel block of the plotting area and the size of each cell.
 #[derive(Clone, Copy)]
@@ -212,6 +230,11 @@ struct Plan<'a> {
     metric: Metric,
     labels: &'a Labels,
     layout: Layout,
+    /// The metric's value of each cell (base units), NaN where it has none.
+    values: Vec<f64>,
+    /// How many cells are valid designs without a value, and invalid ones.
+    blank: usize,
+    invalid: usize,
     scale: Scale,
     /// The contour levels, in the metric's unit.
     levels: Vec<f64>,
@@ -223,18 +246,38 @@ struct Plan<'a> {
 impl<'a> Plan<'a> {
     fn new(map: &'a Map, metric: Metric, labels: &'a Labels, implausible: Implausible) -> Plan<'a> {
         let layout = Layout::of(map);
-        let scale = Scale::of(map, metric, labels.saturate);
+        // One pass over the cells: they are large, and a million of them.
+        let (mut blank, mut invalid) = (0, 0);
+        let values: Vec<f64> = map
+            .cells
+            .iter()
+            .map(|c| match c.as_ref().map(|s| metric.value(s)) {
+                Ok(Some(v)) => v,
+                Ok(None) => {
+                    blank += 1;
+                    f64::NAN
+                }
+                Err(_) => {
+                    invalid += 1;
+                    f64::NAN
+                }
+            })
+            .collect();
+        let scale = Scale::of(&values, labels.saturate);
         let f = labels.speed_factor;
         let levels = match scale.any {
             true => RangedCoordf64::from(scale.lo / f..scale.hi / f).key_points(LEVELS),
             false => Vec::new(),
         };
-        let lines = contour_lines(map, metric, &levels, f, layout);
+        let lines = contour_lines(map, &values, &levels, f, layout);
         Plan {
             map,
             metric,
             labels,
             layout,
+            values,
+            blank,
+            invalid,
             scale,
             levels,
             lines,
@@ -243,22 +286,18 @@ impl<'a> Plan<'a> {
     }
 }
 
-/// The contour lines of the metric at `levels` (its unit; `f` base units
-/// each), in the axes' values, each thinned to points a pixel apart.
-fn contour_lines(map: &Map, metric: Metric, levels: &[f64], f: f64, layout: Layout) -> Vec<Polyline> {
+/// The contour lines of the cells' `values` at `levels` (the metric's
+/// unit; `f` base units each), in the axes' values, each thinned to points
+/// a pixel apart.
+fn contour_lines(map: &Map, values: &[f64], levels: &[f64], f: f64, layout: Layout) -> Vec<Polyline> {
     let [a, b, ..] = levels else {
         return Vec::new();
     };
-    let values: Vec<f64> = map
-        .cells
-        .iter()
-        .map(|c| c.as_ref().ok().and_then(|s| metric.value(s)).unwrap_or(f64::NAN))
-        .collect();
     let (x, y) = (&map.grid.x, &map.grid.y);
     let field = Field {
         nx: x.steps,
         ny: y.steps,
-        values: &values,
+        values,
     };
     let base: Vec<f64> = levels.iter().map(|l| l * f).collect();
     let at = |s: &Sweep, t: f64| s.from + (s.to - s.from) * t / (s.steps - 1) as f64;
@@ -292,13 +331,17 @@ fn cells(plan: &Plan, implausible: Implausible) -> Vec<u8> {
     } = plan.layout;
     let (nx, ny) = (plan.map.grid.x.steps, plan.map.grid.y.steps);
     let mut rgb = vec![0u8; 3 * width * height];
+    let table = plan.scale.table();
     for (r, band) in rgb.chunks_mut(3 * width * ky).enumerate() {
         let j = ny - 1 - r;
         let (first, rest) = band.split_at_mut(3 * width);
         for i in 0..nx {
-            let colour = match plan.map.at(i, j) {
-                Ok(s) => plan.metric.value(s).map_or(NO_VALUE, |v| plan.scale.colour(v)),
-                Err(_) => INVALID,
+            let k = j * nx + i;
+            let v = plan.values[k];
+            let colour = match v.is_nan() {
+                false => table[plan.scale.index(v)],
+                true if plan.map.cells[k].is_err() => INVALID,
+                true => NO_VALUE,
             };
             for p in first[3 * i * kx..3 * (i + 1) * kx].chunks_mut(3) {
                 p.copy_from_slice(&colour);
@@ -514,12 +557,10 @@ fn entries(plan: &Plan) -> Vec<(Key, String)> {
         Metric::MaxRealPart => "no eigenvalues",
     };
     let mut entries = Vec::new();
-    let count = |f: &dyn Fn(&crate::evaluate::Outcome) -> bool| map.cells.iter().filter(|c| f(c)).count();
-    let blank = count(&|c| c.as_ref().is_ok_and(|s| metric.value(s).is_none()));
+    let (blank, invalid) = (plan.blank, plan.invalid);
     if blank > 0 {
         entries.push((Key::Swatch(NO_VALUE), format!("{no_value} ({blank})")));
     }
-    let invalid = count(&|c| c.is_err());
     if invalid > 0 {
         entries.push((Key::Swatch(INVALID), format!("invalid parameters ({invalid})")));
     }

@@ -732,8 +732,13 @@ fn encode(rgb: &[u8], (w, h): (u32, u32), software: Option<&str>) -> Vec<u8> {
         encoder.set_depth(png::BitDepth::Eight);
         encoder.set_compression(png::Compression::Fast);
         if let Some(software) = software {
+            // A tEXt chunk holds Latin-1 only (a file named 自転車.toml).
+            let latin1: String = software
+                .chars()
+                .map(|c| if u32::from(c) < 256 { c } else { '?' })
+                .collect();
             encoder
-                .add_text_chunk("Software".into(), software.into())
+                .add_text_chunk("Software".into(), latin1)
                 .expect("a Latin-1 keyword and text");
         }
         let mut writer = encoder.write_header().expect("writing to memory");

@@ -32,17 +32,23 @@ impl std::fmt::Display for Blank {
     }
 }
 
+/// The model of the design with `values`.
+fn speed_model(template: &Template, values: &FormValues) -> Result<SpeedModel, Blank> {
+    let design = template.design(values).map_err(Blank::Invalid)?;
+    design.speed_model().map_err(|_| Blank::Overflow)
+}
+
 /// The model of the design with `values` and its analysis.
 pub fn analyse_model(template: &Template, values: &FormValues) -> Result<(SpeedModel, Hurwitz), Blank> {
-    let design = template.design(values).map_err(Blank::Invalid)?;
-    let model = design.speed_model().map_err(|_| Blank::Overflow)?;
+    let model = speed_model(template, values)?;
     let h = analyse(&model);
     Ok((model, h))
 }
 
-/// The analysis of the design with `values`.
+/// The analysis of the design with `values` (without moving its model
+/// about: this is the Monte Carlo kernel's inner step).
 pub fn analyse_values(template: &Template, values: &FormValues) -> Result<Hurwitz, Blank> {
-    analyse_model(template, values).map(|(_, h)| h)
+    speed_model(template, values).map(|model| analyse(&model))
 }
 
 /// What a map keeps of one design's analysis (speeds in base units).

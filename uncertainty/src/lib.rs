@@ -13,6 +13,7 @@
 //! ([`whipple_model::sensitivity`]); the speeds' derivatives follow from the
 //! implicit function theorem on the criterion that vanishes there.
 
+pub mod batch;
 pub mod canonical;
 pub mod propagate;
 pub mod sigma;

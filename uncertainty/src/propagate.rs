@@ -6,23 +6,20 @@
 //!   independent parameters, `(g_i sigma_i)^2 / var`).
 //! - *Monte Carlo*: samples of the parameters (normal, correlated through
 //!   the Cholesky factor of the correlation matrix), each analysed exactly
-//!   by the same kernel as the maps ([`whipple_explore::evaluate::analyse_values`]),
-//!   in parallel; the spread and the 5 % and 95 % points are the samples'.
+//!   by the same kernel as the maps, in parallel chunks ([`crate::batch`]);
+//!   the spread and the 5 % and 95 % points are the samples'.
 //!   A stable-interval end is taken only from samples whose crossing
 //!   structure (the stable intervals and the modes and directions of the
 //!   crossings) is the nominal design's; the fraction that differs is
 //!   reported. The shares of the variance are the linear ones.
 //!
-//! Sample `i` draws from its own generator seeded by `(seed, i)`, so the
-//! result does not depend on the number of threads.
+//! Chunk `c` of the samples draws from its own generator seeded by
+//! `(seed, c)`, so the result does not depend on the number of threads.
 
+use crate::batch::{self, Sampler, SAME, STABLE, VALID};
 use crate::sigma::Uncertainties;
 use crate::speeds::{gradients, DesignError, Speed, SpeedGradient};
-use rayon::prelude::{
-    IndexedParallelIterator, IntoParallelRefMutIterator, ParallelIterator, ParallelSliceMut,
-};
-use whipple_explore::evaluate::analyse_values;
-use whipple_model::hurwitz::{Direction, Hurwitz, Mode};
+use whipple_model::hurwitz::Hurwitz;
 use whipple_model::values::Template;
 
 /// The standard normal's 95 % point.
@@ -199,19 +196,6 @@ pub fn normal_cdf(x: f64) -> f64 {
     }
 }
 
-/// The crossing structure: the stable intervals' shapes and the crossings' kinds.
-fn structure(h: &Hurwitz) -> (Vec<bool>, Vec<(Mode, Direction)>) {
-    (
-        h.intervals.iter().map(|iv| iv.high.is_some()).collect(),
-        h.crossings.iter().map(|c| (c.mode, c.direction)).collect(),
-    )
-}
-
-/// Flags of one sample.
-const VALID: u8 = 1;
-const SAME: u8 = 2;
-const STABLE: u8 = 4;
-
 /// The Monte Carlo propagation with `samples` samples from `seed`.
 pub fn monte_carlo(
     template: &Template,
@@ -233,68 +217,23 @@ pub fn monte_carlo(
         return Err(SampleError::TooMany { samples, bytes });
     }
     let speeds: Vec<Speed> = nominal.estimates.iter().map(|e| e.speed).collect();
-    let shape = structure(&nominal.hurwitz);
-    // The factor's nonzero entries by row (only the diagonal when independent).
-    let factor: Vec<Vec<(usize, f64)>> = u
-        .correlation_factor()
-        .iter()
-        .map(|row| row.iter().copied().enumerate().filter(|e| e.1 != 0.0).collect())
-        .collect();
-    let mut values = vec![f64::NAN; samples * k];
-    let mut flags = vec![0u8; samples];
-    values
-        .par_chunks_mut(k)
-        .zip(flags.par_iter_mut())
-        .enumerate()
-        .for_each(|(i, (out, flag))| {
-            let values = draw(template, u, &factor, seed, i as u64);
-            let Ok(h) = analyse_values(template, &values) else {
-                return;
-            };
-            let same = structure(&h) == shape;
-            *flag = VALID
-                | if same { SAME } else { 0 }
-                | if at_speed.is_some_and(|v| h.is_stable(v)) {
-                    STABLE
-                } else {
-                    0
-                };
-            for (slot, speed) in out.iter_mut().zip(&speeds) {
-                *slot = sample_speed(&h, *speed, same).unwrap_or(f64::NAN);
-            }
-        });
-    let count = |bit: u8| flags.iter().filter(|f| **f & bit != 0).count() as f64;
-    let n = samples as f64;
+    let sampler = Sampler::new(template, u, seed);
+    let drawn = batch::run(template, &sampler, &nominal.hurwitz, &speeds, at_speed, samples);
     let mut estimates = nominal.estimates;
     for (j, e) in estimates.iter_mut().enumerate() {
-        let mut column: Vec<f64> = (0..samples)
-            .map(|i| values[i * k + j])
-            .filter(|x| !x.is_nan())
-            .collect();
-        e.spread = spread(&mut column).ok_or_else(|| "no sample has this speed".to_owned());
+        e.spread = spread(&mut drawn.column(j)).ok_or_else(|| "no sample has this speed".to_owned());
     }
     Ok(Ok(Propagation {
         hurwitz: nominal.hurwitz,
         estimates,
-        probability_stable: at_speed.map(|_| count(STABLE) / n),
+        probability_stable: at_speed.map(|_| drawn.fraction(STABLE)),
         sampling: Some(Sampling {
             samples,
             seed,
-            structure_changed: 1.0 - count(SAME) / n,
-            invalid: 1.0 - count(VALID) / n,
+            structure_changed: 1.0 - drawn.fraction(SAME),
+            invalid: 1.0 - drawn.fraction(VALID),
         }),
     }))
-}
-
-/// The speed of one sample: the weave and capsize speeds of any sample,
-/// an interval end only if its structure is the nominal one.
-fn sample_speed(h: &Hurwitz, speed: Speed, same: bool) -> Option<f64> {
-    match speed {
-        Speed::Weave => h.weave_speed(),
-        Speed::Capsize => h.capsize_speed(),
-        Speed::Low(i) => same.then(|| h.intervals[i].low),
-        Speed::High(i) => same.then(|| h.intervals[i].high).flatten(),
-    }
 }
 
 /// Standard deviation and 5 % and 95 % points (nearest rank) of `x`.
@@ -316,60 +255,9 @@ fn spread(x: &mut [f64]) -> Option<Spread> {
     })
 }
 
-/// Sample `i`'s values: the base plus `sigma * (L z)`, `z` standard normal.
-fn draw(
-    template: &Template,
-    u: &Uncertainties,
-    factor: &[Vec<(usize, f64)>],
-    seed: u64,
-    i: u64,
-) -> whipple_model::values::FormValues {
-    let mut rng = SplitMix(seed ^ i.wrapping_mul(0xd1b5_4a32_d192_ed03));
-    let n = u.fields.len();
-    let mut z = [0.0; whipple_model::values::MAX_FIELDS];
-    for pair in z[..n].chunks_mut(2) {
-        let (a, b) = rng.normal_pair();
-        pair[0] = a;
-        if let Some(slot) = pair.get_mut(1) {
-            *slot = b;
-        }
-    }
-    let mut values = *template.base();
-    for (r, (field, sigma)) in u.fields.iter().enumerate() {
-        let correlated: f64 = factor[r].iter().map(|&(c, l)| l * z[c]).sum();
-        values.set(*field, values.get(*field) + sigma * correlated);
-    }
-    values
-}
-
-/// A small deterministic generator (SplitMix64).
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `(0, 1]`.
-    fn unit(&mut self) -> f64 {
-        ((self.next() >> 11) + 1) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Two independent standard normals (Box–Muller).
-    fn normal_pair(&mut self) -> (f64, f64) {
-        let r = (-2.0 * self.unit().ln()).sqrt();
-        let (s, c) = (std::f64::consts::TAU * self.unit()).sin_cos();
-        (r * c, r * s)
-    }
-}
-
 #[cfg(test)]
 mod tests {
-    use super::{normal_cdf, SplitMix};
+    use super::normal_cdf;
 
     #[test]
     fn the_normal_distribution_function_matches_known_values() {
@@ -377,20 +265,5 @@ mod tests {
         assert!((normal_cdf(1.0) - 0.841_344_746).abs() < 2e-7);
         assert!((normal_cdf(-1.959_964) - 0.025).abs() < 2e-7);
         assert!((normal_cdf(0.0) - 0.5).abs() < 1e-7);
-    }
-
-    #[test]
-    fn the_normals_have_unit_variance() {
-        let mut rng = SplitMix(7);
-        let n = 200_000;
-        let (mut s, mut s2) = (0.0, 0.0);
-        for _ in 0..n / 2 {
-            let (a, b) = rng.normal_pair();
-            s += a + b;
-            s2 += a * a + b * b;
-        }
-        let mean = s / n as f64;
-        assert!(mean.abs() < 0.01, "{mean}");
-        assert!((s2 / n as f64 - 1.0).abs() < 0.01);
     }
 }

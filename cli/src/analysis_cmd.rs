@@ -15,6 +15,7 @@ use whipple_report::eigen::{check_requested, series};
 use whipple_report::json::{model_description, pretty, routh7_shift};
 use whipple_report::stability::{check_speeds, Range, Stability};
 use whipple_report::text;
+use whipple_report::uncertainty::spread_lines;
 pub use whipple_report::Source;
 
 /// Writes a source's notes and `warnings` on stderr.
@@ -93,18 +94,16 @@ pub fn stability(
         )?;
         stdout_taken = plot::save(path, &svg, "stability")?;
     }
-    let spread = (format == StabilityFormat::Text)
-        .then(|| {
-            crate::uncertainty_cmd::spread_lines(source, units.table_speed_factor(), units.table_speed())
-        })
-        .flatten();
-    match spread {
+    match report.uncertainty {
         Some(_) => source.report_propagated(&report.warnings),
         None => source.report(&report.warnings),
     }
     let text = match format {
         StabilityFormat::Json => pretty(&report.json()),
-        StabilityFormat::Text => stability_text(&report) + &spread.unwrap_or_default(),
+        StabilityFormat::Text => {
+            let spread = spread_lines(&report.uncertainty, report.factor, units.table_speed());
+            stability_text(&report) + &spread.unwrap_or_default()
+        }
     };
     output::report(&text, stdout_taken)?;
     Ok(report.cross_check()?)
@@ -123,7 +122,7 @@ fn stability_text(report: &Stability) -> String {
         units.table_speed()
     );
     o += &format!("model: {}\n", model_description(source));
-    for n in &source.conversion.notes {
+    for n in source.notes(report.uncertainty.is_some()) {
         o += &format!("note: {n}\n");
     }
     for w in &report.warnings {
@@ -202,16 +201,13 @@ pub fn canonical(
         let svg = plot::eigenvalues_only(&source.name, &h.intervals, &data, to_base, "m/s")?;
         stdout_taken = plot::save(path, &svg, "canonical")?;
     }
-    let spread = (format == CanonicalFormat::Text)
-        .then(|| crate::uncertainty_cmd::spread_lines(source, to_base, "m/s"))
-        .flatten();
-    match spread {
+    match report.uncertainty {
         Some(_) => source.report_propagated(&report.warnings),
         None => source.report(&report.warnings),
     }
     let text = match format {
         CanonicalFormat::Json => report.json(),
-        CanonicalFormat::Text => report.text() + &spread.unwrap_or_default(),
+        CanonicalFormat::Text => report.text(),
     };
     output::report(&text, stdout_taken)
 }

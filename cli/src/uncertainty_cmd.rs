@@ -7,10 +7,10 @@ use crate::analysis_cmd::{Report, Source};
 use crate::{output, plot, CliError};
 use clap::{ArgGroup, Args, ValueEnum};
 use plotters::prelude::*;
-use serde_json::{json, Value};
 use std::path::PathBuf;
-use whipple_model::units::Units;
-use whipple_uncertainty::propagate::{linear, monte_carlo, Estimate, Propagation};
+use whipple_report::json::pretty;
+use whipple_report::uncertainty::{self, find};
+use whipple_uncertainty::propagate::{linear, monte_carlo, Propagation};
 use whipple_uncertainty::sigma::Uncertainties;
 use whipple_uncertainty::speeds::Speed;
 
@@ -135,172 +135,10 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), (u8, CliError)> {
         plot::save(path, &svg, "uncertainty").map_err(|e| (BAD_INPUT, e))?;
     }
     let text = match args.format {
-        Format::Json => {
-            let mut s = serde_json::to_string_pretty(&to_json(&source, &u, &p, args)).expect("JSON");
-            s.push('\n');
-            s
-        }
-        Format::Text => to_text(&p, units),
+        Format::Json => pretty(&uncertainty::json(&source, &u, &p, args.at_speed)),
+        Format::Text => uncertainty::text(&p, units),
     };
     output::print(&text).map_err(|e| (1, e))
-}
-
-/// For `stability` and `canonical` on a file with uncertainties: the
-/// weave and capsize speeds with their linear spread (`factor` base speed
-/// units per `unit`), or why they could not be propagated; `None` without
-/// uncertainties.
-pub fn spread_lines(source: &Source, factor: f64, unit: &str) -> Option<String> {
-    if source.set.sigma.values().all(|s| *s == 0.0) {
-        return None;
-    }
-    let propagated = source.set.template().map_err(|e| e.to_string()).and_then(|t| {
-        let u = Uncertainties::new(&t, &source.set.sigma, &[], None).map_err(|e| e.to_string())?;
-        linear(&t, &u, None).map_err(|e| e.to_string())
-    });
-    let mut out = String::from("with the file's uncertainties (linear, exact sensitivities):\n");
-    match propagated {
-        Ok(p) => {
-            for (speed, label) in [(Speed::Weave, "weave speed"), (Speed::Capsize, "capsize speed")] {
-                let line = find(&p, speed).map_or("none".to_owned(), |e| with_spread(e, factor, unit));
-                out += &format!("  {label:<14} {line}\n");
-            }
-        }
-        Err(e) => out += &format!("  not propagated: {e}\n"),
-    }
-    Some(out)
-}
-
-fn estimate_json(e: Option<&Estimate>, factor: f64) -> Value {
-    let Some(e) = e else { return Value::Null };
-    let spread = e.spread.as_ref().ok();
-    json!({
-        "value": e.value / factor,
-        "std": spread.map(|s| s.std / factor),
-        "p05": spread.map(|s| s.p05 / factor),
-        "p95": spread.map(|s| s.p95 / factor),
-        "reason": e.spread.as_ref().err(),
-    })
-}
-
-fn find(p: &Propagation, speed: Speed) -> Option<&Estimate> {
-    p.estimates.iter().find(|e| e.speed == speed)
-}
-
-fn to_json(source: &Source, u: &Uncertainties, p: &Propagation, args: &UncertaintyArgs) -> Value {
-    let units = source.set.units;
-    let factor = units.table_speed_factor();
-    let intervals: Vec<Value> = (0..p.hurwitz.intervals.len())
-        .map(|i| {
-            json!({
-                "low": estimate_json(find(p, Speed::Low(i)), factor),
-                "high": estimate_json(find(p, Speed::High(i)), factor),
-            })
-        })
-        .collect();
-    let contributions: Vec<Value> = p
-        .estimates
-        .iter()
-        .map(|e| {
-            let shares: Vec<Value> = e
-                .contributions
-                .iter()
-                .map(|(n, s)| json!({"parameter": n, "share": s}))
-                .collect();
-            json!({"speed": e.speed.name(), "shares": shares})
-        })
-        .collect();
-    let sigma: serde_json::Map<String, Value> = u
-        .fields
-        .iter()
-        .map(|(f, s)| (f.name().to_owned(), json!(s)))
-        .collect();
-    let sampling = p.sampling;
-    json!({
-        "bicycle": source.name,
-        "units": units.name(),
-        "speed_unit": units.table_speed(),
-        "method": match args.method { Method::Linear => "linear", Method::MonteCarlo => "monte-carlo" },
-        "samples": sampling.map(|s| s.samples),
-        "seed": sampling.map(|s| s.seed),
-        "sigma": sigma,
-        "weave_speed": estimate_json(find(p, Speed::Weave), factor),
-        "capsize_speed": estimate_json(find(p, Speed::Capsize), factor),
-        "stable_intervals": intervals,
-        "contributions": contributions,
-        "at_speed": args.at_speed,
-        "probability_stable": p.probability_stable,
-        "structure_changed": sampling.map(|s| s.structure_changed),
-        "invalid_samples": sampling.map(|s| s.invalid),
-    })
-}
-
-/// `4.292 ± 0.031 m/s`, or the value and why it has no spread.
-fn with_spread(e: &Estimate, factor: f64, unit: &str) -> String {
-    match &e.spread {
-        Ok(s) => format!(
-            "{:.3} ± {:.3} {unit} (5-95 %: {:.3} to {:.3})",
-            e.value / factor,
-            s.std / factor,
-            s.p05 / factor,
-            s.p95 / factor
-        ),
-        Err(reason) => format!("{:.3} {unit} (no spread: {reason})", e.value / factor),
-    }
-}
-
-fn to_text(p: &Propagation, units: Units) -> String {
-    let (factor, unit) = (units.table_speed_factor(), units.table_speed());
-    let mut out = String::new();
-    for (speed, label) in [(Speed::Weave, "weave speed"), (Speed::Capsize, "capsize speed")] {
-        let line = match find(p, speed) {
-            Some(e) => with_spread(e, factor, unit),
-            None => "none".to_owned(),
-        };
-        out += &format!("{label:<14} {line}\n");
-    }
-    for (i, iv) in p.hurwitz.intervals.iter().enumerate() {
-        let low = find(p, Speed::Low(i)).map(|e| with_spread(e, factor, unit));
-        let high = match iv.high {
-            Some(_) => find(p, Speed::High(i)).map(|e| with_spread(e, factor, unit)),
-            None => Some("no upper end".to_owned()),
-        };
-        out += &format!(
-            "stable from    {}\n          to   {}\n",
-            low.unwrap_or_default(),
-            high.unwrap_or_default()
-        );
-    }
-    if p.hurwitz.intervals.is_empty() {
-        out += "stable at no speed\n";
-    }
-    if let Some(prob) = p.probability_stable {
-        out += &format!("probability of being stable at the given speed: {:.4}\n", prob);
-    }
-    if let Some(s) = p.sampling {
-        out += &format!(
-            "Monte Carlo: {} samples (seed {}); crossing structure differs from nominal in {:.2} %, {:.2} % invalid\n",
-            s.samples,
-            s.seed,
-            100.0 * s.structure_changed,
-            100.0 * s.invalid
-        );
-    }
-    for e in &p.estimates {
-        let top: Vec<String> = e
-            .contributions
-            .iter()
-            .take(5)
-            .map(|(n, s)| format!("{n} {:.1} %", 100.0 * s))
-            .collect();
-        if !top.is_empty() {
-            out += &format!(
-                "largest shares of the variance of {}: {}\n",
-                e.speed.name(),
-                top.join(", ")
-            );
-        }
-    }
-    out
 }
 
 /// A tornado chart: the ten largest shares of the variance of the weave

@@ -179,7 +179,8 @@ const COMMANDS: &[(&str, Runs)] = &[
 ];
 
 /// Parameter files beyond the presets: one with every addition, one with
-/// an implausible value (so that `warnings` holds an entry).
+/// an implausible value (so that `warnings` holds an entry), one with
+/// standard deviations.
 struct Fixtures {
     files: Vec<PathBuf>,
 }
@@ -197,6 +198,8 @@ impl Fixtures {
                 "h_r = 40\nk_psi = -2000\nc_psi = 300\nH_gf = 1000\nH_gr = 500\n",
             ),
             ("implausible.toml", "h_r = -5\n"),
+            // Standard deviations: stability's and canonical's `uncertainty` is an object.
+            ("uncertain.toml", "h_r = 40\n[sigma]\nm_r = 2\nc_f = 0.05\n"),
         ]
         .iter()
         .map(|(name, extra)| {

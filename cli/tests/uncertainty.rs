@@ -150,3 +150,35 @@ fn stability_and_canonical_print_the_speeds_with_their_spread_for_a_file_with_un
         assert!(!err.contains("uncertainties (+/-) ignored"), "{command}: {err}");
     }
 }
+
+#[test]
+fn stability_and_canonical_json_carry_the_linear_spread_of_the_uncertainty_command() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../model/tests/data/bicycleparameters/BrowserBenchmark.txt"
+    );
+    let out = whipple(&["uncertainty", "--params", file, "--format", "json"]);
+    let reference: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for command in ["stability", "canonical"] {
+        let out = whipple(&[command, "--params", file, "--format", "json"]);
+        assert!(out.status.success(), "{command}");
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let u = &v["uncertainty"];
+        assert_eq!(u["method"], "linear", "{command}");
+        assert_eq!(u["error"], serde_json::Value::Null, "{command}");
+        for key in ["weave_speed", "capsize_speed", "stable_intervals"] {
+            assert_eq!(u[key], reference[key], "{command} {key}");
+        }
+        assert_eq!(u["weave_speed"]["value"], v["weave_speed"], "{command}");
+        assert!(u["weave_speed"]["std"].as_f64().unwrap() > 0.0);
+        let notes = v["notes"].to_string();
+        assert!(
+            !notes.contains("uncertainties (+/-) ignored"),
+            "{command}: {notes}"
+        );
+        // A preset has no standard deviations: the key is there, null.
+        let out = whipple(&[command, "--preset", "benchmark", "--format", "json"]);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["uncertainty"], serde_json::Value::Null, "{command}");
+    }
+}

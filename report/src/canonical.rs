@@ -6,6 +6,7 @@ use crate::eigen;
 use crate::json::{self, model_description, pretty};
 use crate::stability::check_speeds;
 use crate::text;
+use crate::uncertainty::{file_spread, spread_json, spread_lines, FileSpread};
 use crate::{ReportError, Source};
 use serde_json::{json, Value};
 use whipple_model::benchmark::Canonical;
@@ -33,6 +34,8 @@ pub struct CanonicalReport<'a> {
     pub to_base: f64,
     /// The parameters' warnings and the analysis's.
     pub warnings: Vec<Warning>,
+    /// The file's standard deviations propagated to the speeds (linear).
+    pub uncertainty: FileSpread,
 }
 
 impl<'a> CanonicalReport<'a> {
@@ -52,6 +55,7 @@ impl<'a> CanonicalReport<'a> {
             warnings: source.warnings(&hurwitz.intervals),
             hurwitz,
             to_base,
+            uncertainty: file_spread(source),
         })
     }
 
@@ -89,7 +93,7 @@ impl<'a> CanonicalReport<'a> {
             "coordinates": "roll phi (= chi_r, right positive), steer delta (= -psi, right positive)",
             "form": "M q'' + (C0 + V C1) q' + (g K0 + V K1 + V^2 K2) q = f (C0, K1 zero without additions)",
             "units": { "system": units.name(), "parameters": units.describe(), "speeds": "m/s", "eigenvalues": "1/s" },
-            "notes": source.conversion.notes,
+            "notes": source.notes(self.uncertainty.is_some()).collect::<Vec<_>>(),
             "warnings": json::warnings(source, &self.warnings),
             "g": source.conversion.design.hand.g,
             "eigenvalues": eig,
@@ -97,6 +101,7 @@ impl<'a> CanonicalReport<'a> {
             "crossings": json::crossings(&h.crossings, self.to_base),
             "weave_speed": h.weave_speed().map(|w| w / self.to_base),
             "capsize_speed": h.capsize_speed().map(|w| w / self.to_base),
+            "uncertainty": spread_json(&self.uncertainty, self.to_base),
         });
         for (name, a) in self.blocks(true) {
             v[name] = m(a);
@@ -118,7 +123,7 @@ impl<'a> CanonicalReport<'a> {
              M q'' + (C0 + V C1) q' + (g K0 + V K1 + V^2 K2) q = f, speeds in m/s\n",
             model_description(source)
         );
-        for n in &source.conversion.notes {
+        for n in source.notes(self.uncertainty.is_some()) {
             o += &format!("note: {n}\n");
         }
         for w in &self.warnings {
@@ -155,6 +160,6 @@ impl<'a> CanonicalReport<'a> {
         o += "\nStable speeds (exact):\n";
         o += &format!("  {}\n", text::intervals(h, self.to_base, "m/s"));
         o += &text::crossings(h, self.to_base, "m/s");
-        o
+        o + &spread_lines(&self.uncertainty, self.to_base, "m/s").unwrap_or_default()
     }
 }

@@ -5,8 +5,9 @@
 //! report and its JSON ([`stability`]), eigenvalues against speed
 //! ([`eigen`]), the canonical form's report ([`canonical`]), the JSON pieces
 //! and the words the reports share ([`json`], [`text`]), the derivation's
-//! result ([`derivation`]), and the side view the studio draws
-//! ([`side_view`]).
+//! result ([`derivation`]), the side view the studio draws
+//! ([`side_view`]), and the propagated uncertainty of the speeds
+//! ([`uncertainty`]).
 
 pub mod canonical;
 pub mod derivation;
@@ -16,6 +17,7 @@ pub mod side_view;
 pub mod source;
 pub mod stability;
 pub mod text;
+pub mod uncertainty;
 
 pub use source::{Source, SourceError};
 pub use stability::{default_range, Range, ReportError, Stability};

@@ -108,6 +108,15 @@ impl Source {
         out
     }
 
+    /// The conversion's notes, without the one that the file's
+    /// uncertainties are ignored when a report `propagated` them.
+    pub fn notes(&self, propagated: bool) -> impl Iterator<Item = &String> {
+        self.conversion
+            .notes
+            .iter()
+            .filter(move |n| !(propagated && n.starts_with(whipple_model::params::UNCERTAINTIES_IGNORED)))
+    }
+
     /// The notes, then `warnings`, as diagnostic lines (`note: ...`,
     /// `warning: ...`), each with the file position of what it is about;
     /// without the note that the file's uncertainties are ignored when a
@@ -119,12 +128,7 @@ impl Source {
                 .map(|l| format!("{l}: "))
                 .unwrap_or_default()
         };
-        let notes = self
-            .conversion
-            .notes
-            .iter()
-            .filter(|n| !(propagated && n.starts_with(whipple_model::params::UNCERTAINTIES_IGNORED)))
-            .map(|n| format!("note: {}{n}", at(None)));
+        let notes = self.notes(propagated).map(|n| format!("note: {}{n}", at(None)));
         let warnings = warnings
             .iter()
             .map(|w| format!("warning: {}{w}", at(Some(&w.subject))));

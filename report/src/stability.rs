@@ -4,6 +4,7 @@
 
 use crate::json;
 use crate::source::Source;
+use crate::uncertainty::{file_spread, spread_json, FileSpread};
 use serde_json::{json, Value};
 use whipple_model::finite;
 use whipple_model::hurwitz::{criteria, violated, CRITERIA};
@@ -201,6 +202,8 @@ pub struct Stability<'a> {
     pub factor: f64,
     /// The parameters' warnings and the stable speeds'.
     pub warnings: Vec<Warning>,
+    /// The file's standard deviations propagated to the speeds (linear).
+    pub uncertainty: FileSpread,
 }
 
 impl<'a> Stability<'a> {
@@ -229,6 +232,7 @@ impl<'a> Stability<'a> {
             analysis,
             rows,
             factor,
+            uncertainty: file_spread(source),
         })
     }
 
@@ -273,7 +277,7 @@ impl<'a> Stability<'a> {
                 "table_speed": units.table_speed(),
                 "speeds": units.table_speed(),
             },
-            "notes": source.conversion.notes,
+            "notes": source.notes(self.uncertainty.is_some()).collect::<Vec<_>>(),
             "warnings": json::warnings(source, &self.warnings),
             "velocity_coefficients": json::velocity_coefficients(model),
             "routh6": json::keyed(&model.hurwitz()[0], "v", 0, ROUTH_DEGREES[0] + 1),
@@ -285,6 +289,7 @@ impl<'a> Stability<'a> {
             "crossings": json::crossings(&h.crossings, factor),
             "weave_speed": h.weave_speed().map(|v| v / factor),
             "capsize_speed": h.capsize_speed().map(|v| v / factor),
+            "uncertainty": spread_json(&self.uncertainty, factor),
             "eigenvalue_check": {
                 "agrees": self.analysis.eigenvalues_agree(),
                 "samples": self.analysis.cross_check.iter().map(|c| json!({ "speed": c.speed / factor, "stable": c.stable, "agrees": c.agrees })).collect::<Vec<_>>(),

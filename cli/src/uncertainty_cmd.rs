@@ -7,11 +7,11 @@ use crate::analysis_cmd::{Report, Source};
 use crate::{output, plot, CliError};
 use clap::{ArgGroup, Args, ValueEnum};
 use plotters::prelude::*;
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 use whipple_report::json::pretty;
-use whipple_report::uncertainty::{self, find};
-use whipple_uncertainty::propagate::{linear, monte_carlo, Propagation};
-use whipple_uncertainty::sigma::Uncertainties;
+use whipple_report::uncertainty::{self, find, propagate, Request, UncertaintyError};
+use whipple_uncertainty::propagate::Propagation;
 use whipple_uncertainty::speeds::Speed;
 
 /// How the uncertainty is propagated.
@@ -105,7 +105,6 @@ fn bad(e: impl std::fmt::Display) -> (u8, CliError) {
 pub fn run(args: &UncertaintyArgs) -> Result<(), (u8, CliError)> {
     let source =
         Source::load(args.preset.as_deref(), args.params.as_deref()).map_err(|e| (BAD_INPUT, e.into()))?;
-    let template = source.set.template().map_err(bad)?;
     let correlations = match &args.correlations {
         Some(path) => Some(
             whipple_model::files::read_text(path)
@@ -113,21 +112,23 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), (u8, CliError)> {
         ),
         None => None,
     };
-    let u = Uncertainties::new(&template, &source.set.sigma, &args.sigma, correlations.as_deref())
-        .map_err(bad)?;
+    let request = Request {
+        method: match args.method {
+            Method::Linear => uncertainty::Method::Linear,
+            Method::MonteCarlo => uncertainty::Method::MonteCarlo {
+                samples: args.samples,
+                seed: args.seed,
+            },
+        },
+        sigma: &args.sigma,
+        correlations: correlations.as_deref(),
+        at_speed: args.at_speed,
+    };
+    let (u, p) = propagate(&source, &BTreeMap::new(), &request).map_err(|e| match e {
+        UncertaintyError::Input(_) => bad(e),
+        UncertaintyError::Design(_) => (1, CliError::Input(e.to_string())),
+    })?;
     let units = source.set.units;
-    let factor = units.table_speed_factor();
-    let at_speed = match args.at_speed {
-        Some(v) if !(v.is_finite() && v >= 0.0) => {
-            return Err(bad(format!("--at-speed {v}: not a finite non-negative speed")))
-        }
-        v => v.map(|v| v * factor),
-    };
-    let result = match args.method {
-        Method::Linear => linear(&template, &u, at_speed),
-        Method::MonteCarlo => monte_carlo(&template, &u, at_speed, args.samples, args.seed).map_err(bad)?,
-    };
-    let p = result.map_err(|e| (1, CliError::Input(format!("{}: {e}", source.name))))?;
     let warnings = source.conversion.warnings.clone();
     source.report_propagated(&warnings);
     if let Some(path) = &args.plot {

@@ -5,10 +5,82 @@
 
 use crate::source::Source;
 use serde_json::{json, Value};
+use std::collections::BTreeMap;
 use whipple_model::units::Units;
-use whipple_uncertainty::propagate::{linear, Estimate, Propagation};
+use whipple_uncertainty::propagate::{linear, monte_carlo, Estimate, Propagation};
 use whipple_uncertainty::sigma::Uncertainties;
 use whipple_uncertainty::speeds::Speed;
+
+/// How the uncertainty is propagated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Through the exact sensitivities (first order).
+    Linear,
+    /// By analysing `samples` samples from `seed` exactly.
+    MonteCarlo {
+        /// Samples.
+        samples: usize,
+        /// Seed.
+        seed: u64,
+    },
+}
+
+/// What to propagate: standard deviations beyond the bicycle's own (which
+/// they override), a correlation file's text, the speed (table units) to
+/// give the probability of being stable at.
+#[derive(Clone, Copy, Debug)]
+pub struct Request<'a> {
+    /// The method.
+    pub method: Method,
+    /// Standard deviations by name, winning over the bicycle's.
+    pub sigma: &'a [(String, f64)],
+    /// A correlation matrix in the file format of [`whipple_uncertainty::sigma`].
+    pub correlations: Option<&'a str>,
+    /// The speed for `probability_stable`, in the set's table speed unit.
+    pub at_speed: Option<f64>,
+}
+
+/// Why a propagation was not made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum UncertaintyError {
+    /// The request is malformed (a bad sigma, correlation, speed or
+    /// sample count); the message names it.
+    #[error("{0}")]
+    Input(String),
+    /// The bicycle has no analysis to propagate through.
+    #[error("{0}")]
+    Design(String),
+}
+
+/// The uncertainties of `request` on `source` (its file's standard
+/// deviations and `own`, e.g. those of `uncertainties` values, then the
+/// request's) and their propagation.
+pub fn propagate(
+    source: &Source,
+    own: &BTreeMap<String, f64>,
+    request: &Request,
+) -> Result<(Uncertainties, Propagation), UncertaintyError> {
+    let input = |e: &dyn std::fmt::Display| UncertaintyError::Input(e.to_string());
+    let template = source.set.template().map_err(|e| input(&e))?;
+    let mut sigma = source.set.sigma.clone();
+    sigma.extend(own.iter().map(|(k, v)| (k.clone(), *v)));
+    let u =
+        Uncertainties::new(&template, &sigma, request.sigma, request.correlations).map_err(|e| input(&e))?;
+    let at_speed = match request.at_speed {
+        Some(v) if !(v.is_finite() && v >= 0.0) => {
+            return Err(input(&format!("--at-speed {v}: not a finite non-negative speed")))
+        }
+        v => v.map(|v| v * source.set.units.table_speed_factor()),
+    };
+    let result = match request.method {
+        Method::Linear => linear(&template, &u, at_speed),
+        Method::MonteCarlo { samples, seed } => {
+            monte_carlo(&template, &u, at_speed, samples, seed).map_err(|e| input(&e))?
+        }
+    };
+    let p = result.map_err(|e| UncertaintyError::Design(format!("{}: {e}", source.name)))?;
+    Ok((u, p))
+}
 
 /// The linear propagation of a file's own standard deviations, or why it
 /// failed; `None` when the file gives none.

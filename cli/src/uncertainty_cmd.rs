@@ -7,7 +7,6 @@ use crate::analysis_cmd::{Report, Source};
 use crate::{output, plot, CliError};
 use clap::{ArgGroup, Args, ValueEnum};
 use plotters::prelude::*;
-use std::collections::BTreeMap;
 use std::path::PathBuf;
 use whipple_report::json::pretty;
 use whipple_report::uncertainty::{self, find, propagate, Request, UncertaintyError};
@@ -124,7 +123,7 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), (u8, CliError)> {
         correlations: correlations.as_deref(),
         at_speed: args.at_speed,
     };
-    let (u, p) = propagate(&source, &BTreeMap::new(), &request).map_err(|e| match e {
+    let (u, p) = propagate(&source, &request).map_err(|e| match e {
         UncertaintyError::Input(_) => bad(e),
         UncertaintyError::Design(_) => (1, CliError::Input(e.to_string())),
     })?;

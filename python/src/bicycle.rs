@@ -111,6 +111,8 @@ impl Bicycle {
         let pairs: Vec<(&str, f64)> = values.iter().map(|(k, v)| (k.as_str(), *v)).collect();
         let mut set = ParameterSet::new(Units::Si, Form::Benchmark, &pairs);
         set.ignore_unsupported = ignore_unsupported;
+        // The reports propagate them, as they do a file's `+/-`.
+        set.sigma = std.clone();
         let description = format!("{name} (benchmark form, SI)");
         let source = Source::from_set(name, description, set).map_err(Error::from)?;
         Ok(Bicycle { source, std })
@@ -386,6 +388,33 @@ impl Bicycle {
         modes: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         crate::dynamics::simulate(self, py, speed, duration, samples, initial, input, modes)
+    }
+
+    /// The uncertainty of the weave and capsize speeds and of the stable
+    /// intervals' ends (in `speed_unit`): the bicycle's standard deviations
+    /// (a file's `+/-` or `[sigma]`, `uncertainties` values) and `sigma`'s
+    /// (a dict by parameter name, in its units; these win), independent
+    /// unless `correlations = (names, matrix)` correlates them; propagated
+    /// `"linear"`ly through the exact sensitivities or by `"monte-carlo"`
+    /// (`samples` samples from `seed`, each analysed exactly), with the
+    /// probability of being stable at `at_speed` when given. `to_dict()` is
+    /// `whipple uncertainty --format json`. Bad input raises ValueError
+    /// naming it, as the CLI exits 2.
+    #[pyo3(signature = (method = "linear", samples = 100_000, seed = 1, sigma = None, correlations = None, at_speed = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn uncertainty(
+        slf: &Bound<'_, Self>,
+        method: &str,
+        samples: i64,
+        seed: u64,
+        sigma: Option<BTreeMap<String, f64>>,
+        correlations: Option<(Vec<String>, Vec<Vec<f64>>)>,
+        at_speed: Option<f64>,
+    ) -> PyResult<crate::uncertainty::Uncertainty> {
+        let samples = usize::try_from(samples)
+            .map_err(|_| Error::Argument(format!("samples: {samples} is not a count of samples")))?;
+        let sigma = sigma.unwrap_or_default().into_iter().collect();
+        crate::uncertainty::uncertainty(slf, method, samples, seed, sigma, correlations, at_speed)
     }
 
     fn __repr__(&self) -> String {

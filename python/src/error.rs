@@ -36,6 +36,9 @@ pub enum Error {
     /// A model name is not known.
     #[error("variant: {0}")]
     Variant(#[from] whipple_derivation::bicycle::model::UnknownModel),
+    /// An uncertainty could not be propagated.
+    #[error(transparent)]
+    Uncertainty(#[from] whipple_report::uncertainty::UncertaintyError),
     /// An argument of a Python call is wrong; the message names it.
     #[error("{0}")]
     Argument(String),
@@ -59,6 +62,7 @@ impl From<Error> for PyErr {
             | Error::Diff(whipple_diff::DiffError::Io { kind, .. }) => io(kind, message),
             Error::Report(ReportError::CrossCheck { .. })
             | Error::Derive(_)
+            | Error::Uncertainty(whipple_report::uncertainty::UncertaintyError::Design(_))
             | Error::Diff(whipple_diff::DiffError::Derive(_) | whipple_diff::DiffError::Internal(_)) => {
                 PyRuntimeError::new_err(message)
             }

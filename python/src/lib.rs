@@ -11,6 +11,7 @@ mod error;
 mod explore;
 mod stability;
 mod text;
+mod uncertainty;
 
 use pyo3::prelude::*;
 
@@ -22,6 +23,8 @@ fn _whipple(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<stability::Crossing>()?;
     m.add_class::<explore::Optimum>()?;
     m.add_class::<text::DiffReport>()?;
+    m.add_class::<uncertainty::Uncertainty>()?;
+    m.add_class::<uncertainty::Estimate>()?;
     m.add_function(wrap_pyfunction!(explore::explore, m)?)?;
     m.add_function(wrap_pyfunction!(explore::optimize, m)?)?;
     m.add_function(wrap_pyfunction!(text::derive, m)?)?;

@@ -5,7 +5,6 @@
 
 use crate::source::Source;
 use serde_json::{json, Value};
-use std::collections::BTreeMap;
 use whipple_model::units::Units;
 use whipple_uncertainty::propagate::{linear, monte_carlo, Estimate, Propagation};
 use whipple_uncertainty::sigma::Uncertainties;
@@ -52,20 +51,17 @@ pub enum UncertaintyError {
     Design(String),
 }
 
-/// The uncertainties of `request` on `source` (its file's standard
-/// deviations and `own`, e.g. those of `uncertainties` values, then the
-/// request's) and their propagation.
+/// The uncertainties of `request` on `source` (its set's standard
+/// deviations, then the request's) and their propagation.
 pub fn propagate(
     source: &Source,
-    own: &BTreeMap<String, f64>,
     request: &Request,
 ) -> Result<(Uncertainties, Propagation), UncertaintyError> {
     let input = |e: &dyn std::fmt::Display| UncertaintyError::Input(e.to_string());
     let template = source.set.template().map_err(|e| input(&e))?;
-    let mut sigma = source.set.sigma.clone();
-    sigma.extend(own.iter().map(|(k, v)| (k.clone(), *v)));
+    let sigma = &source.set.sigma;
     let u =
-        Uncertainties::new(&template, &sigma, request.sigma, request.correlations).map_err(|e| input(&e))?;
+        Uncertainties::new(&template, sigma, request.sigma, request.correlations).map_err(|e| input(&e))?;
     let at_speed = match request.at_speed {
         Some(v) if !(v.is_finite() && v >= 0.0) => {
             return Err(input(&format!("--at-speed {v}: not a finite non-negative speed")))

@@ -140,7 +140,50 @@ class Bicycle:
         """Exact time response at ``speed`` (``speed_unit``) over ``duration`` s: ``whipple simulate --format json``'s ``runs``."""
     def plot_eigenvalues(self, speeds: Speeds, ax: Any = None) -> Any:
         """Eigenvalues against speed (m/s), stable band shaded, crossings marked (matplotlib)."""
+    def uncertainty(
+        self,
+        method: str = "linear",
+        samples: int = 100_000,
+        seed: int = 1,
+        sigma: Optional[Mapping[str, float]] = None,
+        correlations: Optional[tuple[Sequence[str], Sequence[Sequence[float]]]] = None,
+        at_speed: Optional[float] = None,
+    ) -> Uncertainty:
+        """The spread of the weave, capsize and stable-interval speeds (``speed_unit``), ``"linear"`` or ``"monte-carlo"``:
+        the bicycle's standard deviations and ``sigma``'s; ``to_dict()`` is ``whipple uncertainty --format json``."""
     def _stability_si(self) -> Stability: ...
+
+class Estimate:
+    """One speed with its spread (``speed_unit``); std, p05, p95 None where it has no derivative, ``reason`` says why."""
+
+    value: float
+    std: Optional[float]
+    p05: Optional[float]
+    p95: Optional[float]
+    reason: Optional[str]
+
+class Uncertainty:
+    """The propagated uncertainty of a bicycle's speeds (``Bicycle.uncertainty``)."""
+
+    @property
+    def method(self) -> str: ...
+    @property
+    def speed_unit(self) -> str: ...
+    @property
+    def weave_speed(self) -> Optional[Estimate]: ...
+    @property
+    def capsize_speed(self) -> Optional[Estimate]: ...
+    @property
+    def stable_intervals(self) -> list[tuple[Optional[Estimate], Optional[Estimate]]]: ...
+    @property
+    def contributions(self) -> dict[str, list[tuple[str, float]]]:
+        """Each parameter's share of each speed's linear variance, largest first, by speed name."""
+    @property
+    def probability_stable(self) -> Optional[float]: ...
+    @property
+    def structure_changed(self) -> Optional[float]: ...
+    def to_dict(self) -> dict[str, Any]:
+        """``whipple uncertainty --format json`` with the same options."""
 
 class Optimum:
     """The best design ``optimize`` found."""

@@ -48,7 +48,7 @@ fn the_batched_kernel_gives_what_the_scalar_kernel_gives_for_its_draws() {
                 continue;
             };
             let same = same_structure(&h, &nominal);
-            flags.push(VALID | u8::from(same) * SAME | u8::from(h.is_stable(5.0)) * STABLE);
+            flags.push(VALID | (u8::from(same) * SAME) | (u8::from(h.is_stable(5.0)) * STABLE));
             let values = [
                 h.weave_speed(),
                 h.capsize_speed(),

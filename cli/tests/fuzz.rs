@@ -324,12 +324,29 @@ fn options(rng: &mut Rng, dir: &Path, index: usize, file: &str) -> Vec<String> {
 fn finite_json(v: &serde_json::Value, key: &str) -> bool {
     use serde_json::Value;
     match v {
-        Value::Null => matches!(key, "weave_speed" | "capsize_speed" | "interval_end" | "at"),
+        // The `uncertainty` key is null without standard deviations; in its
+        // estimates a spread and a reason are null where the other is given.
+        Value::Null => matches!(
+            key,
+            "weave_speed"
+                | "capsize_speed"
+                | "interval_end"
+                | "at"
+                | "uncertainty"
+                | "high"
+                | "std"
+                | "p05"
+                | "p95"
+                | "reason"
+                | "error"
+        ),
         Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
         Value::Array(items) if key == "stable_intervals" => items.iter().all(|iv| match iv {
             Value::Array(ends) => {
                 ends.len() == 2 && finite_json(&ends[0], "") && finite_json(&ends[1], "interval_end")
             }
+            // The `uncertainty` key's intervals: `{low, high}` estimates.
+            Value::Object(ends) => ends.iter().all(|(k, x)| finite_json(x, k)),
             _ => false,
         }),
         Value::Array(items) => items.iter().all(|x| finite_json(x, key)),

@@ -6,8 +6,9 @@
 //! ([`eigen`]), the canonical form's report ([`canonical`]), the JSON pieces
 //! and the words the reports share ([`json`], [`text`]), how the bicycle
 //! moves ([`motion`]: modes, responses, simulations), the derivation's
-//! result ([`derivation`]), and the side view the studio draws
-//! ([`side_view`]).
+//! result ([`derivation`]), the side view the studio draws
+//! ([`side_view`]), and the propagated uncertainty of the speeds
+//! ([`uncertainty`]).
 
 pub mod canonical;
 pub mod derivation;
@@ -18,6 +19,7 @@ pub mod side_view;
 pub mod source;
 pub mod stability;
 pub mod text;
+pub mod uncertainty;
 
 pub use source::{Source, SourceError};
 pub use stability::{default_range, Range, ReportError, Stability};

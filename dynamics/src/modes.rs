@@ -129,13 +129,34 @@ pub fn eigenvector(plant: &Plant, lambda: Complex) -> [Complex; 4] {
     } else {
         [-row[1], row[0]]
     };
-    let scale = if v[0].norm() > 1e-12 * v[1].norm() {
-        v[0]
-    } else {
-        v[1]
-    };
+    let scale = if lean_is_larger(v[0], v[1]) { v[0] } else { v[1] };
     v = v.map(|x| x / scale);
     [v[0], v[1], lambda * v[0], lambda * v[1]]
+}
+
+/// Whether `|lean| > 1e-12 |steer|`. Each modulus lies between the larger
+/// of its parts and `sqrt 2` times it, which decides all but a sliver of
+/// cases without the square roots (this runs for every mode at every
+/// speed).
+fn lean_is_larger(lean: Complex, steer: Complex) -> bool {
+    let size = |z: Complex| z.re.abs().max(z.im.abs());
+    let (l, s) = (size(lean), size(steer));
+    if l > 1.5e-12 * s {
+        true
+    } else if 1.5 * l <= 1e-12 * s {
+        false
+    } else {
+        lean.norm() > 1e-12 * steer.norm()
+    }
+}
+
+/// `|z|`, exact without a square root for a real `z`.
+fn modulus(z: Complex) -> f64 {
+    if z.im == 0.0 {
+        z.re.abs()
+    } else {
+        z.norm()
+    }
 }
 
 /// What one eigenvalue says, with its name.
@@ -156,11 +177,29 @@ pub fn mode(plant: &Plant, lambda: Complex, name: ModeName) -> Mode {
         name,
         kind,
         frequency_hz: lambda.im.abs() / (2.0 * PI),
-        damping_ratio: (lambda.norm() > 0.0).then(|| -re / lambda.norm()),
+        damping_ratio: (modulus(lambda) > 0.0).then(|| -re / modulus(lambda)),
         time_to_half: (re < 0.0).then(|| LN_2 / -re),
         time_to_double: (re > 0.0).then(|| LN_2 / re),
         eigenvector: eigenvector(plant, lambda),
     }
+}
+
+/// The order in which [`Modes`] lists four named eigenvalues: by name,
+/// then by decreasing imaginary part (as [`mode`] leaves it: zero for a
+/// real root), stable; an insertion sort of indices, so the modes are
+/// built in place rather than moved.
+fn listing_order(z: &[Complex; 4], names: &[ModeName; 4]) -> [usize; 4] {
+    let im = |k: usize| if naming::is_real(z[k]) { 0.0 } else { z[k].im };
+    let before = |a: usize, b: usize| names[a].cmp(&names[b]).then(im(b).total_cmp(&im(a))).is_le();
+    let mut order = [0, 1, 2, 3];
+    for i in 1..4 {
+        let mut j = i;
+        while j > 0 && !before(order[j - 1], order[j]) {
+            order.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    order
 }
 
 /// The modes at each speed (base units), named by continuity through speed.
@@ -169,18 +208,16 @@ pub fn modes(model: &SpeedModel, speeds: &[f64]) -> Result<Vec<Modes>, DynamicsE
         return Err(DynamicsError::Speed(v));
     }
     let named = naming::named_eigenvalues(model, speeds)?;
-    speeds
-        .iter()
-        .zip(&named)
-        .map(|(&v, (z, n))| {
-            let plant = Plant::at(model, v)?;
-            let mut modes: [Mode; 4] = std::array::from_fn(|k| mode(&plant, z[k], n[k]));
-            modes.sort_by(|a, b| {
-                a.name
-                    .cmp(&b.name)
-                    .then(b.eigenvalue.im.total_cmp(&a.eigenvalue.im))
-            });
-            Ok(Modes { speed: v, modes })
-        })
-        .collect()
+    // A plain loop into a sized vector: each speed's modes are built where
+    // they are pushed (an iterator of `Result`s copied them several times).
+    let mut out = Vec::with_capacity(speeds.len());
+    for (&v, (z, n)) in speeds.iter().zip(&named) {
+        let plant = Plant::at(model, v)?;
+        let [a, b, c, d] = listing_order(z, n).map(|k| (z[k], n[k]));
+        out.push(Modes {
+            speed: v,
+            modes: [a, b, c, d].map(|(z, n)| mode(&plant, z, n)),
+        });
+    }
+    Ok(out)
 }

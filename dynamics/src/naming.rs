@@ -51,15 +51,33 @@ fn real_count(z: &[Complex; 4]) -> usize {
     z.iter().filter(|z| is_real(**z)).count()
 }
 
-/// Whether an eigenvalue is real (its imaginary part within rounding of zero).
+/// Whether an eigenvalue is real: `|Im z| <= 1e-10 |z|` (its imaginary
+/// part within rounding of zero). `|z|` lies between `max(|Re z|, |Im z|)`
+/// and `sqrt 2` times it, which decides all but a sliver of cases without
+/// the square root (this runs for every root at every grid point).
 pub fn is_real(z: Complex) -> bool {
-    z.im.abs() <= 1e-10 * z.norm()
+    let (re, im) = (z.re.abs(), z.im.abs());
+    if im <= 1e-10 * re {
+        true
+    } else if im > 1.5e-10 * re.max(im) {
+        false
+    } else {
+        im <= 1e-10 * z.norm()
+    }
 }
 
-/// The indices of the real roots, in increasing order.
+/// The indices of the real roots, in increasing order of their real parts
+/// (by `total_cmp`, ties in their order in `z`): an insertion sort of at
+/// most four.
 fn reals_sorted(z: &[Complex; 4]) -> ArrayVec<usize, 4> {
-    let mut r: ArrayVec<usize, 4> = (0..4).filter(|&i| is_real(z[i])).collect();
-    r.sort_by(|&a, &b| z[a].re.total_cmp(&z[b].re));
+    let mut r: ArrayVec<usize, 4> = ArrayVec::new();
+    for i in (0..4).filter(|&i| is_real(z[i])) {
+        let at = r
+            .iter()
+            .rposition(|&j| z[j].re.total_cmp(&z[i].re).is_le())
+            .map_or(0, |p| p + 1);
+        r.insert(at, i);
+    }
     r
 }
 
@@ -138,10 +156,11 @@ pub fn named_eigenvalues(model: &SpeedModel, speeds: &[f64]) -> Result<Vec<Named
 /// structure hidden between them: each root's nearest root at `b` is of
 /// its kind, and the real roots keep their order.
 fn continues(a: &[Complex; 4], b: &[Complex; 4]) -> bool {
+    // Squared distances order the roots as distances do, without a square
+    // root; the first of equals wins.
     let nearest = |z: Complex| {
-        (0..4)
-            .min_by(|&i, &j| (b[i] - z).norm().total_cmp(&(b[j] - z).norm()))
-            .expect("four roots")
+        let d = b.map(|w| (w - z).norm_sqr());
+        (1..4).fold(0, |best, i| if d[i] < d[best] { i } else { best })
     };
     let (ra, rb) = (reals_sorted(a), reals_sorted(b));
     if ra.len() != rb.len() {
@@ -166,13 +185,17 @@ const REFINEMENTS: u32 = 30;
 fn refine(model: &SpeedModel, g: Vec<f64>, values: Vec<[Complex; 4]>) -> Result<Refined, DynamicsError> {
     let mut out = (vec![g[0]], vec![values[0]], vec![false]);
     for k in 1..g.len() {
-        // A stack of pending points between the last accepted and g[k].
-        let mut pending = vec![(g[k], values[k], 0u32)];
+        // A stack of pending points between the last accepted and g[k]:
+        // each halving pushes one, so it never holds more than
+        // REFINEMENTS + 1.
+        let mut pending: ArrayVec<_, { REFINEMENTS as usize + 1 }> = ArrayVec::new();
+        pending.push((g[k], values[k], 0u32));
         while let Some(&(v, z, depth)) = pending.last() {
             let (&u, &zu) = (out.0.last().expect("one"), out.1.last().expect("one"));
             let mid = 0.5 * (u + v);
-            if continues(&zu, &z) || depth >= REFINEMENTS || mid <= u || mid >= v {
-                out.2.push(!continues(&zu, &z));
+            let continued = continues(&zu, &z);
+            if continued || depth >= REFINEMENTS || mid <= u || mid >= v {
+                out.2.push(!continued);
                 out.0.push(v);
                 out.1.push(z);
                 pending.pop();
@@ -274,11 +297,27 @@ fn pass_on(
     })
 }
 
+/// How much closer than any other adjacent pair the two meeting real roots
+/// must be for [`split`] to name them.
+const CLEAR: f64 = 100.0;
+
+/// How much closer than any other adjacent pair two real roots must be for
+/// [`split`] to stop bisecting early: ten times [`CLEAR`].
+const CLEAR_EARLY: f64 = 1000.0;
+
 /// Where a pair splits into two real roots between speeds `(pair side,
-/// real side)`: bisects to adjacent floats and returns the positions, in
+/// real side)`: bisects towards the split and returns the positions, in
 /// the increasing order of the real roots at the real side, of the two that
 /// meet (the closest adjacent pair there, if it is clearly the closest);
 /// `None` if the change is not one pair splitting.
+///
+/// The speed of the split is not reported, only which roots meet, so the
+/// bisection stops as soon as one adjacent pair is [`CLEAR_EARLY`] times
+/// closer than the others: the meeting pair's gap only shrinks towards the
+/// split (like the square root of the distance in speed) while the others
+/// stay apart, so bisecting on cannot change the pair. That spares the
+/// last few dozen steps, where the roots cluster and each costs a Schur
+/// decomposition. Otherwise it bisects to adjacent floats.
 fn split(
     model: &SpeedModel,
     (mut p, mut r): (f64, f64),
@@ -286,6 +325,9 @@ fn split(
 ) -> Result<Option<[usize; 2]>, DynamicsError> {
     let mut z = *at_r;
     for _ in 0..80 {
+        if closest_gap(&z).is_some_and(|(_, gap, next)| next > CLEAR_EARLY * gap) {
+            break;
+        }
         let mid = 0.5 * (p + r);
         if mid == p || mid == r {
             break;
@@ -297,16 +339,21 @@ fn split(
             _ => return Ok(None),
         }
     }
-    let order = reals_sorted(&z);
+    Ok(closest_gap(&z).and_then(|(k, gap, next)| (next > CLEAR * gap).then_some([k, k + 1])))
+}
+
+/// For four real roots, the rank `k` of the closest adjacent pair (ranks
+/// `k` and `k + 1` in increasing order), its gap and the next smallest
+/// gap; `None` unless all four roots are real.
+fn closest_gap(z: &[Complex; 4]) -> Option<(usize, f64, f64)> {
+    let order = reals_sorted(z);
     if order.len() != 4 {
-        return Ok(None);
+        return None;
     }
-    let gaps: Vec<f64> = (0..3).map(|k| z[order[k + 1]].re - z[order[k]].re).collect();
-    let k = (0..3)
-        .min_by(|&a, &b| gaps[a].total_cmp(&gaps[b]))
-        .expect("three gaps");
-    let clear = (0..3).filter(|&j| j != k).all(|j| gaps[j] > 100.0 * gaps[k]);
-    Ok(clear.then_some([k, k + 1]))
+    let gaps: [f64; 3] = std::array::from_fn(|k| z[order[k + 1]].re - z[order[k]].re);
+    let k = (1..3).fold(0, |best, j| if gaps[j] < gaps[best] { j } else { best });
+    let next = (0..3).filter(|&j| j != k).map(|j| gaps[j]).fold(f64::INFINITY, f64::min);
+    Some((k, gaps[k], next))
 }
 
 /// Every grid point's names, aligned with its eigenvalues.

@@ -120,6 +120,7 @@ pub struct Modes {
 /// The null vector of `M lambda^2 + C lambda + K`, extended by its rate
 /// and scaled so that the lean entry is 1 (the steer entry where the lean
 /// entry is zero to rounding).
+#[inline(always)]
 pub fn eigenvector(plant: &Plant, lambda: Complex) -> [Complex; 4] {
     let p = plant.laplace(lambda);
     let norm = |r: &[Complex; 2]| r[0].norm_sqr() + r[1].norm_sqr();
@@ -159,7 +160,9 @@ fn modulus(z: Complex) -> f64 {
     }
 }
 
-/// What one eigenvalue says, with its name.
+/// What one eigenvalue says, with its name. Always inlined, as is
+/// [`eigenvector`], so that [`modes`] writes each field in place.
+#[inline(always)]
 pub fn mode(plant: &Plant, lambda: Complex, name: ModeName) -> Mode {
     let kind = if naming::is_real(lambda) {
         Kind::Real
@@ -183,6 +186,18 @@ pub fn mode(plant: &Plant, lambda: Complex, name: ModeName) -> Mode {
         eigenvector: eigenvector(plant, lambda),
     }
 }
+
+/// What a slot of [`modes`]' output holds until it is written.
+const BLANK: Mode = Mode {
+    eigenvalue: Complex::new(0.0, 0.0),
+    name: ModeName::Unnamed,
+    kind: Kind::Real,
+    frequency_hz: 0.0,
+    damping_ratio: None,
+    time_to_half: None,
+    time_to_double: None,
+    eigenvector: [Complex::new(0.0, 0.0); 4],
+};
 
 /// The order in which [`Modes`] lists four named eigenvalues: by name,
 /// then by decreasing imaginary part (as [`mode`] leaves it: zero for a
@@ -208,16 +223,20 @@ pub fn modes(model: &SpeedModel, speeds: &[f64]) -> Result<Vec<Modes>, DynamicsE
         return Err(DynamicsError::Speed(v));
     }
     let named = naming::named_eigenvalues(model, speeds)?;
-    // A plain loop into a sized vector: each speed's modes are built where
-    // they are pushed (an iterator of `Result`s copied them several times).
-    let mut out = Vec::with_capacity(speeds.len());
-    for (&v, (z, n)) in speeds.iter().zip(&named) {
+    // Each speed's modes are written into their slot (`mode` inlined
+    // there): a `Modes` built aside and copied in makes the copy wait for
+    // every division behind it, which serialised the speeds.
+    let blank = Modes {
+        speed: 0.0,
+        modes: [BLANK; 4],
+    };
+    let mut out = vec![blank; speeds.len()];
+    for ((slot, &v), (z, n)) in out.iter_mut().zip(speeds).zip(&named) {
         let plant = Plant::at(model, v)?;
-        let [a, b, c, d] = listing_order(z, n).map(|k| (z[k], n[k]));
-        out.push(Modes {
-            speed: v,
-            modes: [a, b, c, d].map(|(z, n)| mode(&plant, z, n)),
-        });
+        slot.speed = v;
+        for (m, k) in slot.modes.iter_mut().zip(listing_order(z, n)) {
+            *m = mode(&plant, z[k], n[k]);
+        }
     }
     Ok(out)
 }

@@ -6,8 +6,10 @@
 //! units of the parameter set.
 
 use crate::DynamicsError;
-use nalgebra::{Matrix2, SMatrix};
-use whipple_model::system::{Complex, Matrix, SpeedModel, StateMatrix};
+use nalgebra::SMatrix;
+use whipple_model::system::{
+    first_order, mass_inverse, Complex, Matrix, SpeedModel, StateMatrix, SystemError,
+};
 
 /// `x' = A x + B u` has inputs `u = [T_phi, T_delta]`.
 pub type InputMatrix = SMatrix<f64, 4, 2>;
@@ -46,8 +48,7 @@ impl Plant {
         }
         let [m, c, k] = model.matrices_at(v).map(flip);
         let plant = Plant { speed: v, m, c, k };
-        let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-        if det == 0.0 || !det.is_finite() {
+        if let Err(SystemError::SingularMass(det)) = mass_inverse(m) {
             return Err(DynamicsError::SingularMass(det));
         }
         if [m, c, k]
@@ -68,26 +69,14 @@ impl Plant {
         })
     }
 
-    /// `A = [[0, I], [-M^-1 K, -M^-1 C]]`.
+    /// `A = [[0, I], [-M^-1 K, -M^-1 C]]` ([`first_order`]).
     pub fn state_matrix(&self) -> StateMatrix {
-        let inv = self.mass_inverse();
-        let (k, c) = (mat(self.k), mat(self.c));
-        let (a, b) = (-inv * k, -inv * c);
-        let mut s = StateMatrix::zeros();
-        s[(0, 2)] = 1.0;
-        s[(1, 3)] = 1.0;
-        for i in 0..2 {
-            for j in 0..2 {
-                s[(2 + i, j)] = a[(i, j)];
-                s[(2 + i, 2 + j)] = b[(i, j)];
-            }
-        }
-        s
+        first_order(self.m, self.c, self.k).expect("Plant::at checked that M is invertible")
     }
 
     /// `B = [0; M^-1]`.
     pub fn input_matrix(&self) -> InputMatrix {
-        let inv = self.mass_inverse();
+        let inv = mass_inverse(self.m).expect("Plant::at checked that M is invertible");
         let mut b = InputMatrix::zeros();
         for i in 0..2 {
             for j in 0..2 {
@@ -96,14 +85,4 @@ impl Plant {
         }
         b
     }
-
-    fn mass_inverse(&self) -> Matrix2<f64> {
-        let m = self.m;
-        let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-        Matrix2::new(m[1][1], -m[0][1], -m[1][0], m[0][0]) / det
-    }
-}
-
-fn mat(a: Matrix) -> Matrix2<f64> {
-    Matrix2::new(a[0][0], a[0][1], a[1][0], a[1][1])
 }

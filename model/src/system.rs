@@ -93,6 +93,35 @@ pub fn schur_eigenvalues(s: &StateMatrix) -> Option<[Complex; 4]> {
     None
 }
 
+/// `M^-1` by the adjugate over `det M`; [`SystemError::SingularMass`] if
+/// `det M` is zero or not finite.
+pub fn mass_inverse(m: Matrix) -> Result<Matrix2<f64>, SystemError> {
+    let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    if det == 0.0 || !det.is_finite() {
+        return Err(SystemError::SingularMass(det));
+    }
+    Ok(Matrix2::new(m[1][1], -m[0][1], -m[1][0], m[0][0]) / det)
+}
+
+/// The first-order form of `M q'' + C q' + K q = 0` with state `[q, q']`:
+/// `[[0, I], [-M^-1 K, -M^-1 C]]`, whatever the coordinates of `q` (Hand's
+/// or the benchmark's); [`SystemError::SingularMass`] as [`mass_inverse`].
+pub fn first_order(m: Matrix, c: Matrix, k: Matrix) -> Result<StateMatrix, SystemError> {
+    let inv = mass_inverse(m)?;
+    let mat = |a: Matrix| Matrix2::new(a[0][0], a[0][1], a[1][0], a[1][1]);
+    let (a, b) = (-inv * mat(k), -inv * mat(c));
+    let mut s = StateMatrix::zeros();
+    s[(0, 2)] = 1.0;
+    s[(1, 3)] = 1.0;
+    for i in 0..2 {
+        for j in 0..2 {
+            s[(2 + i, j)] = a[(i, j)];
+            s[(2 + i, 2 + j)] = b[(i, j)];
+        }
+    }
+    Ok(s)
+}
+
 /// A linear bicycle model as polynomials in the speed. Every coefficient
 /// is finite (checked when it is made).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -448,27 +477,11 @@ impl SpeedModel {
         &self.hurwitz
     }
 
-    /// The first-order system matrix at speed `v`: `[[0, I], [-M^-1 K, -M^-1 C]]`.
+    /// The first-order system matrix at speed `v`: `[[0, I], [-M^-1 K, -M^-1 C]]`
+    /// ([`first_order`]).
     pub fn state_matrix(&self, v: f64) -> Result<StateMatrix, SystemError> {
         let [m, c, k] = self.matrices_at(v);
-        let mm = Matrix2::from_fn(|i, j| m[i][j]);
-        let det = mm.determinant();
-        let inv = mm
-            .try_inverse()
-            .filter(|_| det != 0.0)
-            .ok_or(SystemError::SingularMass(det))?;
-        let c = Matrix2::from_fn(|i, j| c[i][j]);
-        let k = Matrix2::from_fn(|i, j| k[i][j]);
-        let (a, b) = (-inv * k, -inv * c);
-        let mut s = StateMatrix::zeros();
-        s[(0, 2)] = 1.0;
-        s[(1, 3)] = 1.0;
-        for i in 0..2 {
-            for j in 0..2 {
-                s[(2 + i, j)] = a[(i, j)];
-                s[(2 + i, 2 + j)] = b[(i, j)];
-            }
-        }
+        let s = first_order(m, c, k)?;
         if s.iter().any(|x| !x.is_finite()) {
             return Err(SystemError::NonFiniteAtSpeed { speed: v });
         }

@@ -5,7 +5,8 @@
 //! at the capsize speed; *castor*, the fast, strongly damped real mode.
 //! Names here are decided on a tracking grid of speeds (the requested ones
 //! and a uniform grid from zero, or from the lowest requested speed if it is
-//! negative, to the highest) and follow the roots between grid points:
+//! negative, to the highest, where the requested ones are sparser than it)
+//! and follow the roots between grid points:
 //!
 //! - the speed axis falls into *segments* of one structure: one complex
 //!   pair and two real roots, four real roots, or two complex pairs. Inside
@@ -18,8 +19,9 @@
 //!   pair is the weave, the lower real root the castor, the higher the
 //!   capsize;
 //! - names pass from segment to segment, down and up from the anchor,
-//!   across each change of structure, found by bisection to adjacent
-//!   floats: where a pair splits into two real roots, the two that meet
+//!   across each change of structure, bracketed by bisection until the two
+//!   real roots that meet there are clearly the closest (or to adjacent
+//!   floats): where a pair splits into two real roots, the two that meet
 //!   there carry the pair's name (the weave's two real roots at low speed)
 //!   and the other two keep theirs in order; where two real roots merge
 //!   into a pair, the pair keeps their name if they share one and is
@@ -46,11 +48,6 @@ const GRID: usize = 256;
 /// How often the grid's top is doubled looking for an anchor.
 pub const EXTENSIONS: u32 = 12;
 
-/// The number of real roots, the structure of a segment.
-fn real_count(z: &[Complex; 4]) -> usize {
-    z.iter().filter(|z| is_real(**z)).count()
-}
-
 /// Whether an eigenvalue is real: `|Im z| <= 1e-10 |z|` (its imaginary
 /// part within rounding of zero). `|z|` lies between `max(|Re z|, |Im z|)`
 /// and `sqrt 2` times it, which decides all but a sliver of cases without
@@ -66,11 +63,15 @@ pub fn is_real(z: Complex) -> bool {
     }
 }
 
+/// The indices of a point's real roots in increasing order; how many there
+/// are is the structure of its segment.
+type Reals = ArrayVec<usize, 4>;
+
 /// The indices of the real roots, in increasing order of their real parts
 /// (by `total_cmp`, ties in their order in `z`): an insertion sort of at
 /// most four.
-fn reals_sorted(z: &[Complex; 4]) -> ArrayVec<usize, 4> {
-    let mut r: ArrayVec<usize, 4> = ArrayVec::new();
+fn reals_sorted(z: &[Complex; 4]) -> Reals {
+    let mut r = Reals::new();
     for i in (0..4).filter(|&i| is_real(z[i])) {
         let at = r
             .iter()
@@ -102,16 +103,49 @@ struct Segment {
 }
 
 /// The tracking grid: `speeds` and a uniform grid over their range
-/// (from zero up, or from the lowest speed if negative), sorted, distinct.
-fn grid(speeds: &[f64], top: f64) -> Vec<f64> {
+/// (from zero up, or from the lowest speed if negative), sorted by
+/// `total_cmp`, distinct; and where in it each of `speeds` is.
+///
+/// A uniform point between two requested speeds no further apart than the
+/// uniform step is left out: their roots are computed anyway, and without
+/// it no step of the grid is longer than the uniform one still (the step
+/// from a kept point to the next is at most that long, and a gap left by
+/// a dropped point is the requested speeds' own). Dense requested speeds
+/// are then the grid, and their sweep is the grid's.
+fn grid(speeds: &[f64], top: f64) -> (Vec<f64>, Vec<usize>) {
     let lo = speeds.iter().copied().fold(0.0, f64::min);
-    let mut g: Vec<f64> = (0..=GRID)
+    let step = (top - lo) / GRID as f64;
+    let mut uniform = (0..=GRID)
         .map(|i| lo + (top - lo) * i as f64 / GRID as f64)
-        .chain(speeds.iter().copied())
-        .collect();
-    g.sort_by(f64::total_cmp);
-    g.dedup();
-    g
+        .peekable();
+    let mut order: Vec<usize> = (0..speeds.len()).collect();
+    order.sort_by(|&a, &b| speeds[a].total_cmp(&speeds[b]));
+    let mut order = order.into_iter().peekable();
+    let (mut g, mut at) = (Vec::with_capacity(GRID + 1 + speeds.len()), vec![0; speeds.len()]);
+    let mut below: Option<f64> = None; // the last requested speed merged
+                                       // Merge the two sorted sequences, dropping repeats.
+    loop {
+        let (v, requested) = match (uniform.peek(), order.peek()) {
+            (Some(&u), Some(&k)) if u.total_cmp(&speeds[k]).is_lt() => {
+                uniform.next();
+                if below.is_some_and(|b| speeds[k] - b <= step) {
+                    continue;
+                }
+                (u, None)
+            }
+            (_, Some(&k)) => (speeds[order.next().expect("peeked")], Some(k)),
+            (Some(_), None) => (uniform.next().expect("peeked"), None),
+            (None, None) => break,
+        };
+        if g.last() != Some(&v) {
+            g.push(v);
+        }
+        if let Some(k) = requested {
+            at[k] = g.len() - 1;
+            below = Some(v);
+        }
+    }
+    (g, at)
 }
 
 /// The eigenvalues at each of `speeds` (sorted by real, then imaginary
@@ -124,130 +158,150 @@ pub fn named_eigenvalues(model: &SpeedModel, speeds: &[f64]) -> Result<Vec<Named
     }
     let mut last = None;
     for _ in 0..=EXTENSIONS {
-        let g = grid(speeds, top);
+        let (g, at) = grid(speeds, top);
         let values = model.eigenvalue_sweep(&g)?;
-        let (g, values, breaks) = refine(model, g, values)?;
-        let segments = segments(model, &g, &values, &breaks)?;
+        let track = refine(model, &g, &values)?;
+        let segments = segments(model, &track)?;
         let anchored = segments.iter().any(|s| s.labels.is_some());
         let labelled = if anchored {
-            label_grid(&values, &segments)
+            label_grid(&track, &segments)
         } else {
-            vec![[ModeName::Unnamed; 4]; g.len()]
+            vec![[ModeName::Unnamed; 4]; track.speeds.len()]
         };
-        last = Some((g, values, labelled));
+        let at: Vec<usize> = at.iter().map(|&i| track.kept[i]).collect();
+        last = Some((track.values, labelled, at));
         if anchored {
             break;
         }
         top *= 2.0;
     }
-    let (g, values, labelled) = last.expect("at least one grid");
-    Ok(speeds
-        .iter()
-        .map(|v| {
-            let i = g
-                .binary_search_by(|x| x.total_cmp(v))
-                .expect("every speed is on the grid");
-            (values[i], labelled[i])
-        })
-        .collect())
+    let (values, labelled, at) = last.expect("at least one grid");
+    Ok(at.iter().map(|&i| (values[i], labelled[i])).collect())
 }
 
 /// Whether the roots at `b` continue those at `a` without a change of
 /// structure hidden between them: each root's nearest root at `b` is of
 /// its kind, and the real roots keep their order.
-fn continues(a: &[Complex; 4], b: &[Complex; 4]) -> bool {
+fn continues((a, ra): (&[Complex; 4], &Reals), (b, rb): (&[Complex; 4], &Reals)) -> bool {
     // Squared distances order the roots as distances do, without a square
     // root; the first of equals wins.
     let nearest = |z: Complex| {
         let d = b.map(|w| (w - z).norm_sqr());
         (1..4).fold(0, |best, i| if d[i] < d[best] { i } else { best })
     };
-    let (ra, rb) = (reals_sorted(a), reals_sorted(b));
     if ra.len() != rb.len() {
         return true; // a visible change of structure, handled by the segments
     }
-    let reals_keep_order = ra.iter().zip(&rb).all(|(&i, &j)| nearest(a[i]) == j);
+    let reals_keep_order = ra.iter().zip(rb).all(|(&i, &j)| nearest(a[i]) == j);
     let pairs_stay_pairs = (0..4)
         .filter(|k| !ra.contains(k))
         .all(|k| !is_real(b[nearest(a[k])]));
     reals_keep_order && pairs_stay_pairs
 }
 
-/// A refined grid: speeds, their roots, and where continuity broke.
-type Refined = (Vec<f64>, Vec<[Complex; 4]>, Vec<bool>);
+/// The refined tracking grid.
+struct Track {
+    /// The speeds, increasing.
+    speeds: Vec<f64>,
+    /// Their roots.
+    values: Vec<[Complex; 4]>,
+    /// The roots' real ones, [`reals_sorted`].
+    reals: Vec<Reals>,
+    /// Whether continuity broke just below each speed.
+    breaks: Vec<bool>,
+    /// Where each speed of the unrefined grid is.
+    kept: Vec<usize>,
+}
 
 /// The most halvings of one grid step looking for a hidden change.
 const REFINEMENTS: u32 = 30;
 
+impl Track {
+    /// An empty track with room for `n` points.
+    fn with_capacity(n: usize) -> Track {
+        Track {
+            speeds: Vec::with_capacity(n),
+            values: Vec::with_capacity(n),
+            reals: Vec::with_capacity(n),
+            breaks: Vec::with_capacity(n),
+            kept: Vec::with_capacity(n),
+        }
+    }
+
+    /// Appends a point, `broke` if continuity broke just below it.
+    fn push(&mut self, v: f64, z: [Complex; 4], reals: Reals, broke: bool) {
+        self.speeds.push(v);
+        self.values.push(z);
+        self.reals.push(reals);
+        self.breaks.push(broke);
+    }
+}
+
 /// The grid with points inserted wherever two neighbours do not
 /// [`continues`] (halving the step until they do), and where halving
 /// cannot make them continue, a break (no name passes it).
-fn refine(model: &SpeedModel, g: Vec<f64>, values: Vec<[Complex; 4]>) -> Result<Refined, DynamicsError> {
-    let mut out = (vec![g[0]], vec![values[0]], vec![false]);
+fn refine(model: &SpeedModel, g: &[f64], values: &[[Complex; 4]]) -> Result<Track, DynamicsError> {
+    let mut t = Track::with_capacity(g.len());
+    t.push(g[0], values[0], reals_sorted(&values[0]), false);
+    t.kept.push(0);
     for k in 1..g.len() {
         // A stack of pending points between the last accepted and g[k]:
         // each halving pushes one, so it never holds more than
         // REFINEMENTS + 1.
         let mut pending: ArrayVec<_, { REFINEMENTS as usize + 1 }> = ArrayVec::new();
-        pending.push((g[k], values[k], 0u32));
-        while let Some(&(v, z, depth)) = pending.last() {
-            let (&u, &zu) = (out.0.last().expect("one"), out.1.last().expect("one"));
+        pending.push((g[k], values[k], reals_sorted(&values[k]), 0u32));
+        while let Some((v, z, rz, depth)) = pending.last().cloned() {
+            let last = t.speeds.len() - 1;
+            let u = t.speeds[last];
             let mid = 0.5 * (u + v);
-            let continued = continues(&zu, &z);
+            let continued = continues((&t.values[last], &t.reals[last]), (&z, &rz));
             if continued || depth >= REFINEMENTS || mid <= u || mid >= v {
-                out.2.push(!continued);
-                out.0.push(v);
-                out.1.push(z);
+                t.push(v, z, rz, !continued);
                 pending.pop();
             } else {
-                pending.push((mid, model.eigenvalues(mid)?, depth + 1));
+                let zm = model.eigenvalues(mid)?;
+                pending.push((mid, zm, reals_sorted(&zm), depth + 1));
             }
         }
+        t.kept.push(t.speeds.len() - 1);
     }
-    Ok(out)
+    Ok(t)
 }
 
 /// Whether the lower real root of one pair and two real roots can be a
 /// castor: negative (a decaying mode; the primitive bicycles' lower root
 /// is zero at every speed).
-fn castor_below(z: &[Complex; 4]) -> bool {
-    let reals = reals_sorted(z);
+fn castor_below(z: &[Complex; 4], reals: &Reals) -> bool {
     reals.len() == 2 && z[reals[0]].re < 0.0
 }
 
 /// The grid's segments, labelled from the anchor outward.
-fn segments(
-    model: &SpeedModel,
-    g: &[f64],
-    values: &[[Complex; 4]],
-    breaks: &[bool],
-) -> Result<Vec<Segment>, DynamicsError> {
+fn segments(model: &SpeedModel, t: &Track) -> Result<Vec<Segment>, DynamicsError> {
     let mut segs: Vec<Segment> = Vec::new();
-    for (i, z) in values.iter().enumerate() {
-        let reals = real_count(z);
+    for (i, (r, &broke)) in t.reals.iter().zip(&t.breaks).enumerate() {
         match segs.last_mut() {
-            Some(s) if s.reals == reals && !breaks[i] => s.end = i,
+            Some(s) if s.reals == r.len() && !broke => s.end = i,
             _ => segs.push(Segment {
                 start: i,
                 end: i,
-                reals,
+                reals: r.len(),
                 labels: None,
-                after_break: breaks[i],
+                after_break: broke,
             }),
         }
     }
     let Some(anchor) = segs
         .iter()
-        .rposition(|s| s.reals == 2 && castor_below(&values[s.end]))
+        .rposition(|s| s.reals == 2 && castor_below(&t.values[s.end], &t.reals[s.end]))
     else {
         return Ok(segs);
     };
     segs[anchor].labels = Some(ANCHOR);
     for k in (0..anchor).rev() {
-        segs[k].labels = pass_on(model, g, values, &segs[k + 1], &segs[k])?;
+        segs[k].labels = pass_on(model, t, &segs[k + 1], &segs[k])?;
     }
     for k in anchor + 1..segs.len() {
-        segs[k].labels = pass_on(model, g, values, &segs[k - 1], &segs[k])?;
+        segs[k].labels = pass_on(model, t, &segs[k - 1], &segs[k])?;
     }
     Ok(segs)
 }
@@ -258,11 +312,11 @@ fn segments(
 /// two real roots merging into a pair).
 fn pass_on(
     model: &SpeedModel,
-    g: &[f64],
-    values: &[[Complex; 4]],
+    t: &Track,
     from: &Segment,
     to: &Segment,
 ) -> Result<Option<Labels>, DynamicsError> {
+    let (g, values) = (&t.speeds, &t.values);
     // The boundary: the last point of one and the first of the other.
     let (a, b) = if from.start < to.start {
         (from.end, to.start)
@@ -274,7 +328,7 @@ fn pass_on(
     }
     Ok(match (from.labels, from.reals, to.reals) {
         // A pair splits: the two real roots that meet are the pair's mode.
-        (Some(Labels::Pair(l)), 2, 4) => split(model, (g[a], g[b]), &values[b])?.map(|m| {
+        (Some(Labels::Pair(l)), 2, 4) => split(model, (g[a], g[b]), &values[b], CLEAR_EARLY)?.map(|m| {
             let mut out = [ModeName::Unnamed; 4];
             let others: Vec<usize> = (0..4).filter(|i| !m.contains(i)).collect();
             out[m[0]] = l[0];
@@ -284,7 +338,7 @@ fn pass_on(
             Labels::Real(out)
         }),
         // Two real roots merge: the pair is their mode if they share one.
-        (Some(Labels::Real(l)), 4, 2) => split(model, (g[b], g[a]), &values[a])?.map(|m| {
+        (Some(Labels::Real(l)), 4, 2) => split(model, (g[b], g[a]), &values[a], CLEAR_EARLY)?.map(|m| {
             let others: Vec<usize> = (0..4).filter(|i| !m.contains(i)).collect();
             let pair = if l[m[0]] == l[m[1]] {
                 l[m[0]]
@@ -318,14 +372,18 @@ const CLEAR_EARLY: f64 = 1000.0;
 /// stay apart, so bisecting on cannot change the pair. That spares the
 /// last few dozen steps, where the roots cluster and each costs a Schur
 /// decomposition. Otherwise it bisects to adjacent floats.
+///
+/// `early` is [`CLEAR_EARLY`]; the tests also bisect all the way (`early`
+/// infinite) to check that stopping early changes nothing.
 fn split(
     model: &SpeedModel,
     (mut p, mut r): (f64, f64),
     at_r: &[Complex; 4],
+    early: f64,
 ) -> Result<Option<[usize; 2]>, DynamicsError> {
     let mut z = *at_r;
     for _ in 0..80 {
-        if closest_gap(&z).is_some_and(|(_, gap, next)| next > CLEAR_EARLY * gap) {
+        if closest_gap(&z).is_some_and(|(_, gap, next)| next > early * gap) {
             break;
         }
         let mid = 0.5 * (p + r);
@@ -333,7 +391,7 @@ fn split(
             break;
         }
         let zm = model.eigenvalues(mid)?;
-        match real_count(&zm) {
+        match reals_sorted(&zm).len() {
             4 => (r, z) = (mid, zm),
             2 => p = mid,
             _ => return Ok(None),
@@ -352,35 +410,114 @@ fn closest_gap(z: &[Complex; 4]) -> Option<(usize, f64, f64)> {
     }
     let gaps: [f64; 3] = std::array::from_fn(|k| z[order[k + 1]].re - z[order[k]].re);
     let k = (1..3).fold(0, |best, j| if gaps[j] < gaps[best] { j } else { best });
-    let next = (0..3).filter(|&j| j != k).map(|j| gaps[j]).fold(f64::INFINITY, f64::min);
+    let next = (0..3)
+        .filter(|&j| j != k)
+        .map(|j| gaps[j])
+        .fold(f64::INFINITY, f64::min);
     Some((k, gaps[k], next))
 }
 
 /// Every grid point's names, aligned with its eigenvalues.
-fn label_grid(values: &[[Complex; 4]], segs: &[Segment]) -> Vec<[ModeName; 4]> {
-    let mut out = vec![[ModeName::Unnamed; 4]; values.len()];
+fn label_grid(t: &Track, segs: &[Segment]) -> Vec<[ModeName; 4]> {
+    let mut out = vec![[ModeName::Unnamed; 4]; t.values.len()];
     for s in segs {
         let Some(labels) = s.labels else {
             continue;
         };
-        for i in s.start..=s.end {
-            let z = &values[i];
-            let reals = reals_sorted(z);
+        let points = out[s.start..=s.end].iter_mut().zip(&t.reals[s.start..=s.end]);
+        for (names, reals) in points {
             match labels {
                 Labels::Pair(l) => {
                     for k in (0..4).filter(|k| !reals.contains(k)) {
-                        out[i][k] = l[0];
+                        names[k] = l[0];
                     }
-                    out[i][reals[0]] = l[1];
-                    out[i][reals[1]] = l[2];
+                    names[reals[0]] = l[1];
+                    names[reals[1]] = l[2];
                 }
                 Labels::Real(l) => {
                     for (rank, &k) in reals.iter().enumerate() {
-                        out[i][k] = l[rank];
+                        names[k] = l[rank];
                     }
                 }
             }
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{grid, named_eigenvalues, refine, split, CLEAR_EARLY, GRID};
+    use whipple_model::presets::{preset, NAMES};
+
+    /// The grid holds each requested speed where `at` says, increases, spans
+    /// zero (or the lowest speed) to the top, and has no step longer than
+    /// the uniform one, however sparse, dense, uneven or repeated the
+    /// requested speeds; dense ones are the whole grid.
+    #[test]
+    fn no_grid_step_is_longer_than_the_uniform_one() {
+        let dense: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
+        let uneven: Vec<f64> = (0..60).map(|i| (i * i) as f64 * 0.003).collect();
+        let cases = [
+            vec![5.0],
+            vec![10.0, 0.0, 10.0],
+            dense.clone(),
+            uneven,
+            vec![-3.0, 2.0, 2.0, 1.0, -0.5],
+        ];
+        for speeds in cases {
+            let top = speeds.iter().copied().fold(f64::MIN, f64::max);
+            let lo = speeds.iter().copied().fold(0.0, f64::min);
+            let (g, at) = grid(&speeds, top);
+            assert_eq!((g[0], g[g.len() - 1]), (lo, top), "{speeds:?}");
+            let step = (top - lo) / GRID as f64;
+            assert!(
+                g.windows(2)
+                    .all(|w| w[0] < w[1] && w[1] - w[0] <= step * (1.0 + 1e-12)),
+                "{speeds:?}"
+            );
+            assert!(speeds.iter().zip(&at).all(|(v, &i)| g[i] == *v), "{speeds:?}");
+        }
+        assert_eq!(grid(&dense, 9.99).0.len(), dense.len());
+    }
+
+    /// A speed asked for as both -0 and 0 is one point of the grid (-0
+    /// sorts first and 0 repeats it), with one answer.
+    #[test]
+    fn minus_zero_and_zero_are_one_speed() {
+        let design = preset("benchmark").unwrap().set.convert().unwrap().design;
+        let named = named_eigenvalues(&design.speed_model().unwrap(), &[0.0, -0.0, 1.0]).unwrap();
+        assert_eq!(named.len(), 3);
+        assert_eq!(named[0], named[1]);
+    }
+
+    /// Every split of a pair into two real roots on every preset, over
+    /// speed ranges that put it in different grid steps: the bisection
+    /// stopped early names the same two roots as the one carried to
+    /// adjacent floats.
+    #[test]
+    fn stopping_the_split_bisection_early_names_the_same_roots() {
+        let mut checked = 0;
+        for name in NAMES {
+            let design = preset(name).unwrap().set.convert().unwrap().design;
+            let model = design.speed_model().unwrap();
+            for top in [1.0, 3.0, 7.0, 10.0, 40.0, 400.0] {
+                let (g, _) = grid(&[top], top);
+                let t = refine(&model, &g, &model.eigenvalue_sweep(&g).unwrap()).unwrap();
+                for i in 1..t.speeds.len() {
+                    let (pair, real) = match (t.reals[i - 1].len(), t.reals[i].len()) {
+                        (2, 4) => (i - 1, i),
+                        (4, 2) => (i, i - 1),
+                        _ => continue,
+                    };
+                    let sides = (t.speeds[pair], t.speeds[real]);
+                    let early = split(&model, sides, &t.values[real], CLEAR_EARLY).unwrap();
+                    let full = split(&model, sides, &t.values[real], f64::INFINITY).unwrap();
+                    assert_eq!(early, full, "{name} between {sides:?}");
+                    checked += usize::from(full.is_some());
+                }
+            }
+        }
+        assert!(checked >= 20, "{checked} splits checked");
+    }
 }

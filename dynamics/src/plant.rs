@@ -8,7 +8,7 @@
 use crate::DynamicsError;
 use nalgebra::SMatrix;
 use whipple_model::system::{
-    first_order, mass_inverse, Complex, Matrix, SpeedModel, StateMatrix, SystemError,
+    first_order, mass_determinant, mass_inverse, Complex, Matrix, SpeedModel, StateMatrix, SystemError,
 };
 
 /// `x' = A x + B u` has inputs `u = [T_phi, T_delta]`.
@@ -48,7 +48,7 @@ impl Plant {
         }
         let [m, c, k] = model.matrices_at(v).map(flip);
         let plant = Plant { speed: v, m, c, k };
-        if let Err(SystemError::SingularMass(det)) = mass_inverse(m) {
+        if let Err(SystemError::SingularMass(det)) = mass_determinant(m) {
             return Err(DynamicsError::SingularMass(det));
         }
         if [m, c, k]

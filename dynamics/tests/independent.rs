@@ -486,3 +486,29 @@ fn names_agree_with_a_brute_force_sweep_on_random_designs() {
     }
     assert!(named > compared / 2, "{named} of {compared} named");
 }
+
+/// Names do not depend on the other speeds asked for: in a dense sweep the
+/// requested speeds are the whole tracking grid, asked for with only the
+/// top speed the uniform grid is; each speed's roots get the same names
+/// (and eigenvalues within rounding) either way.
+#[test]
+fn names_do_not_depend_on_the_other_speeds_asked_for() {
+    let mut rng = Rng(0x5eed_0007);
+    let mut named = 0;
+    for _ in 0..100 {
+        let (d, scale) = random_design(&mut rng);
+        let model = d.speed_model().unwrap();
+        let top = 10.0 * scale;
+        let dense: Vec<f64> = (0..=2000).map(|i| top * i as f64 / 2000.0).collect();
+        let sweep = modes(&model, &dense).unwrap();
+        for i in (0..=2000).step_by(97) {
+            let alone = modes(&model, &[dense[i], top]).unwrap()[0];
+            for (x, y) in sweep[i].modes.iter().zip(&alone.modes) {
+                assert_eq!((x.name, x.kind), (y.name, y.kind), "speed {}", dense[i]);
+                assert!((x.eigenvalue - y.eigenvalue).norm() <= 1e-12 * x.eigenvalue.norm().max(1.0));
+                named += usize::from(x.name != ModeName::Unnamed);
+            }
+        }
+    }
+    assert!(named > 4000, "{named} named");
+}

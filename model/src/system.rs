@@ -93,13 +93,20 @@ pub fn schur_eigenvalues(s: &StateMatrix) -> Option<[Complex; 4]> {
     None
 }
 
-/// `M^-1` by the adjugate over `det M`; [`SystemError::SingularMass`] if
-/// `det M` is zero or not finite.
-pub fn mass_inverse(m: Matrix) -> Result<Matrix2<f64>, SystemError> {
+/// `det M`; [`SystemError::SingularMass`] if it is zero or not finite
+/// (no inverse then).
+#[inline]
+pub fn mass_determinant(m: Matrix) -> Result<f64, SystemError> {
     let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
     if det == 0.0 || !det.is_finite() {
         return Err(SystemError::SingularMass(det));
     }
+    Ok(det)
+}
+
+/// `M^-1` by the adjugate over [`mass_determinant`].
+pub fn mass_inverse(m: Matrix) -> Result<Matrix2<f64>, SystemError> {
+    let det = mass_determinant(m)?;
     Ok(Matrix2::new(m[1][1], -m[0][1], -m[1][0], m[0][0]) / det)
 }
 

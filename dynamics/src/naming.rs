@@ -122,8 +122,9 @@ fn grid(speeds: &[f64], top: f64) -> (Vec<f64>, Vec<usize>) {
     order.sort_by(|&a, &b| speeds[a].total_cmp(&speeds[b]));
     let mut order = order.into_iter().peekable();
     let (mut g, mut at) = (Vec::with_capacity(GRID + 1 + speeds.len()), vec![0; speeds.len()]);
-    let mut below: Option<f64> = None; // the last requested speed merged
-                                       // Merge the two sorted sequences, dropping repeats.
+    // Merge the two sorted sequences, dropping repeats; `below` is the last
+    // requested speed merged.
+    let mut below: Option<f64> = None;
     loop {
         let (v, requested) = match (uniform.peek(), order.peek()) {
             (Some(&u), Some(&k)) if u.total_cmp(&speeds[k]).is_lt() => {

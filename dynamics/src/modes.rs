@@ -120,6 +120,7 @@ pub struct Modes {
 /// The null vector of `M lambda^2 + C lambda + K`, extended by its rate
 /// and scaled so that the lean entry is 1 (the steer entry where the lean
 /// entry is zero to rounding).
+#[inline(always)]
 pub fn eigenvector(plant: &Plant, lambda: Complex) -> [Complex; 4] {
     let p = plant.laplace(lambda);
     let norm = |r: &[Complex; 2]| r[0].norm_sqr() + r[1].norm_sqr();
@@ -129,16 +130,39 @@ pub fn eigenvector(plant: &Plant, lambda: Complex) -> [Complex; 4] {
     } else {
         [-row[1], row[0]]
     };
-    let scale = if v[0].norm() > 1e-12 * v[1].norm() {
-        v[0]
-    } else {
-        v[1]
-    };
+    let scale = if lean_is_larger(v[0], v[1]) { v[0] } else { v[1] };
     v = v.map(|x| x / scale);
     [v[0], v[1], lambda * v[0], lambda * v[1]]
 }
 
-/// What one eigenvalue says, with its name.
+/// Whether `|lean| > 1e-12 |steer|`. Each modulus lies between the larger
+/// of its parts and `sqrt 2` times it, which decides all but a sliver of
+/// cases without the square roots (this runs for every mode at every
+/// speed).
+fn lean_is_larger(lean: Complex, steer: Complex) -> bool {
+    let size = |z: Complex| z.re.abs().max(z.im.abs());
+    let (l, s) = (size(lean), size(steer));
+    if l > 1.5e-12 * s {
+        true
+    } else if 1.5 * l <= 1e-12 * s {
+        false
+    } else {
+        lean.norm() > 1e-12 * steer.norm()
+    }
+}
+
+/// `|z|`, exact without a square root for a real `z`.
+fn modulus(z: Complex) -> f64 {
+    if z.im == 0.0 {
+        z.re.abs()
+    } else {
+        z.norm()
+    }
+}
+
+/// What one eigenvalue says, with its name. Always inlined, as is
+/// [`eigenvector`], so that [`modes`] writes each field in place.
+#[inline(always)]
 pub fn mode(plant: &Plant, lambda: Complex, name: ModeName) -> Mode {
     let kind = if naming::is_real(lambda) {
         Kind::Real
@@ -156,11 +180,41 @@ pub fn mode(plant: &Plant, lambda: Complex, name: ModeName) -> Mode {
         name,
         kind,
         frequency_hz: lambda.im.abs() / (2.0 * PI),
-        damping_ratio: (lambda.norm() > 0.0).then(|| -re / lambda.norm()),
+        damping_ratio: (modulus(lambda) > 0.0).then(|| -re / modulus(lambda)),
         time_to_half: (re < 0.0).then(|| LN_2 / -re),
         time_to_double: (re > 0.0).then(|| LN_2 / re),
         eigenvector: eigenvector(plant, lambda),
     }
+}
+
+/// What a slot of [`modes`]' output holds until it is written.
+const BLANK: Mode = Mode {
+    eigenvalue: Complex::new(0.0, 0.0),
+    name: ModeName::Unnamed,
+    kind: Kind::Real,
+    frequency_hz: 0.0,
+    damping_ratio: None,
+    time_to_half: None,
+    time_to_double: None,
+    eigenvector: [Complex::new(0.0, 0.0); 4],
+};
+
+/// The order in which [`Modes`] lists four named eigenvalues: by name,
+/// then by decreasing imaginary part (as [`mode`] leaves it: zero for a
+/// real root), stable; an insertion sort of indices, so the modes are
+/// built in place rather than moved.
+fn listing_order(z: &[Complex; 4], names: &[ModeName; 4]) -> [usize; 4] {
+    let im = |k: usize| if naming::is_real(z[k]) { 0.0 } else { z[k].im };
+    let before = |a: usize, b: usize| names[a].cmp(&names[b]).then(im(b).total_cmp(&im(a))).is_le();
+    let mut order = [0, 1, 2, 3];
+    for i in 1..4 {
+        let mut j = i;
+        while j > 0 && !before(order[j - 1], order[j]) {
+            order.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    order
 }
 
 /// The modes at each speed (base units), named by continuity through speed.
@@ -169,18 +223,20 @@ pub fn modes(model: &SpeedModel, speeds: &[f64]) -> Result<Vec<Modes>, DynamicsE
         return Err(DynamicsError::Speed(v));
     }
     let named = naming::named_eigenvalues(model, speeds)?;
-    speeds
-        .iter()
-        .zip(&named)
-        .map(|(&v, (z, n))| {
-            let plant = Plant::at(model, v)?;
-            let mut modes: [Mode; 4] = std::array::from_fn(|k| mode(&plant, z[k], n[k]));
-            modes.sort_by(|a, b| {
-                a.name
-                    .cmp(&b.name)
-                    .then(b.eigenvalue.im.total_cmp(&a.eigenvalue.im))
-            });
-            Ok(Modes { speed: v, modes })
-        })
-        .collect()
+    // Each speed's modes are written into their slot (`mode` inlined
+    // there): a `Modes` built aside and copied in makes the copy wait for
+    // every division behind it, which serialised the speeds.
+    let blank = Modes {
+        speed: 0.0,
+        modes: [BLANK; 4],
+    };
+    let mut out = vec![blank; speeds.len()];
+    for ((slot, &v), (z, n)) in out.iter_mut().zip(speeds).zip(&named) {
+        let plant = Plant::at(model, v)?;
+        slot.speed = v;
+        for (m, k) in slot.modes.iter_mut().zip(listing_order(z, n)) {
+            *m = mode(&plant, z[k], n[k]);
+        }
+    }
+    Ok(out)
 }

@@ -74,6 +74,7 @@ pub struct Body<'a> {
     lets: Vec<TokenStream>,
     uses: FxHashMap<ExprId, u32>,
     fresh: u32,
+    generic: bool,
     /// Operations emitted so far.
     pub ops: OperationCount,
 }
@@ -82,6 +83,17 @@ impl<'a> Body<'a> {
     /// Prepares a body that computes `outputs`; every definition they need
     /// (transitively) is emitted as a `let`, in order.
     pub fn new(ctx: &'a Context, names: &'a Names, outputs: &[ExprId]) -> Body<'a> {
+        Body::with_style(ctx, names, outputs, false)
+    }
+
+    /// [`Body::new`] for a number type `T` in place of `f64`: numbers are
+    /// `T::from(x)`, and the sine and cosine are calls of the function's
+    /// arguments `sin` and `cos` (the only functions such a body supports).
+    pub fn generic(ctx: &'a Context, names: &'a Names, outputs: &[ExprId]) -> Body<'a> {
+        Body::with_style(ctx, names, outputs, true)
+    }
+
+    fn with_style(ctx: &'a Context, names: &'a Names, outputs: &[ExprId], generic: bool) -> Body<'a> {
         let mut body = Body {
             ctx,
             names,
@@ -89,6 +101,7 @@ impl<'a> Body<'a> {
             lets: Vec::new(),
             uses: FxHashMap::default(),
             fresh: 0,
+            generic,
             ops: OperationCount::default(),
         };
         let needed = needed(ctx, names, outputs);
@@ -188,10 +201,24 @@ impl<'a> Body<'a> {
         r
     }
 
+    /// A number: an `f64` literal, or `T::from` of one in a generic body.
+    fn number(&self, x: f64) -> TokenStream {
+        let lit = Literal::f64_unsuffixed(x);
+        if self.generic {
+            assert!(
+                x.fract() == 0.0 && x.abs() < 2f64.powi(53),
+                "a generic body's numbers are integers exact in f64 (rationals are split into p / q)"
+            );
+            quote! { T::from(#lit) }
+        } else {
+            quote! { #lit }
+        }
+    }
+
     fn raw(&mut self, e: ExprId) -> (TokenStream, Prec) {
         match self.ctx.view(e) {
             View::Num(r) => {
-                let lit = Literal::f64_unsuffixed(r.to_f64().abs());
+                let lit = self.number(r.to_f64().abs());
                 if r.is_negative() {
                     self.ops.neg += 1;
                     (quote! { -#lit }, Prec::Neg)
@@ -219,9 +246,11 @@ impl<'a> Body<'a> {
             View::Fun(f, a) => {
                 let a = self.receiver(a);
                 self.ops.call += 1;
-                match f {
-                    Func::Sin => (quote! { #a.sin() }, Prec::Atom),
-                    Func::Cos => (quote! { #a.cos() }, Prec::Atom),
+                match (f, self.generic) {
+                    (Func::Sin, false) => (quote! { #a.sin() }, Prec::Atom),
+                    (Func::Cos, false) => (quote! { #a.cos() }, Prec::Atom),
+                    (Func::Sin, true) => (quote! { sin(#a) }, Prec::Atom),
+                    (Func::Cos, true) => (quote! { cos(#a) }, Prec::Atom),
                 }
             }
         }
@@ -269,8 +298,7 @@ impl<'a> Body<'a> {
     /// `|e|` as a product: its sign, tokens and precedence.
     fn product(&mut self, e: ExprId) -> (bool, TokenStream, Prec) {
         if let View::Num(r) = self.ctx.view(e) {
-            let lit = Literal::f64_unsuffixed(r.to_f64().abs());
-            return (r.is_negative(), quote! { #lit }, Prec::Atom);
+            return (r.is_negative(), self.number(r.to_f64().abs()), Prec::Atom);
         }
         let (c, factors) = self.ctx.split_coeff(e);
         let negative = c.is_negative();
@@ -284,12 +312,10 @@ impl<'a> Body<'a> {
             Rational::from_big(c.denom(), 1.into()).expect("nonzero"),
         );
         if !cn.is_one() {
-            let lit = Literal::f64_unsuffixed(cn.to_f64());
-            num.push(quote! { #lit });
+            num.push(self.number(cn.to_f64()));
         }
         if !cd.is_one() {
-            let lit = Literal::f64_unsuffixed(cd.to_f64());
-            den.push(quote! { #lit });
+            den.push(self.number(cd.to_f64()));
         }
         for f in factors {
             let (b, n) = self.ctx.split_pow(f);
@@ -306,6 +332,7 @@ impl<'a> Body<'a> {
                     vec![base; k as usize]
                 }
                 None => {
+                    assert!(!self.generic, "a generic body has no roots or powers");
                     let base = self.receiver(b);
                     self.ops.call += 1;
                     if k == Rational::new(1, 2).expect("nonzero") {
@@ -323,9 +350,10 @@ impl<'a> Body<'a> {
             }
         }
         let mut ops = OperationCount::default();
+        let one = self.number(1.0);
         let mut join = |parts: &[TokenStream]| -> TokenStream {
             let mut it = parts.iter();
-            let first = it.next().cloned().unwrap_or_else(|| quote! { 1.0 });
+            let first = it.next().cloned().unwrap_or_else(|| one.clone());
             it.fold(first, |acc, p| {
                 ops.mul += 1;
                 quote! { #acc * #p }

@@ -36,13 +36,16 @@
 //! `velocity_coefficients`, `routh_coefficients`, `characteristic`,
 //! (unless turned off) `lateral_contact_forces`, and (when asked,
 //! [`Generator::sensitivities`]) `sensitivities`: every coefficient with its
-//! exact derivatives by every parameter. The derivation is compiled
+//! exact derivatives by every parameter, and (when asked,
+//! [`Generator::generic_arithmetic`]) `coefficients_in`: the arithmetic of
+//! `coefficients` over any number type. The derivation is compiled
 //! into this crate, so Cargo reruns a build script that uses it whenever the
 //! derivation changes; the build script needs no `rerun-if-changed` line
 //! for it.
 
 pub mod emit;
 pub mod factor;
+mod generic;
 pub mod program;
 pub mod sensitivity;
 
@@ -124,6 +127,7 @@ pub struct Generator {
     module_name: String,
     contact_forces: bool,
     sensitivities: bool,
+    generic: bool,
 }
 
 impl Default for Generator {
@@ -142,6 +146,7 @@ impl Generator {
             module_name: "coefficients".to_owned(),
             contact_forces: true,
             sensitivities: false,
+            generic: false,
         }
     }
 
@@ -175,6 +180,14 @@ impl Generator {
     /// derivatives by every parameter (default false).
     pub fn sensitivities(&mut self, emit: bool) -> &mut Self {
         self.sensitivities = emit;
+        self
+    }
+
+    /// Whether to emit `coefficients_in`: the arithmetic of `coefficients`
+    /// over any number type (`Copy`, `From<f64>` and the operators), for
+    /// interval or high-precision enclosures (default false).
+    pub fn generic_arithmetic(&mut self, emit: bool) -> &mut Self {
+        self.generic = emit;
         self
     }
 
@@ -221,6 +234,9 @@ impl Generator {
         let mut tokens = expand_module(&program, self.contact_forces, &mut report);
         if self.sensitivities {
             tokens.extend(expand_sensitivities(&mut program, &mut report));
+        }
+        if self.generic {
+            tokens.extend(generic::expand_generic(&program, &mut report));
         }
         let mut file: syn::File = syn::parse2(tokens)?;
         allow_unused(&mut file);

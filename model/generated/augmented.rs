@@ -4525,3 +4525,131 @@ pub fn sensitivities(p: &Parameters) -> (Coefficients, [Coefficients; 26usize]) 
         ],
     )
 }
+/// Everything [`coefficients`] computes, by the same arithmetic in
+/// any number type `T` (intervals, high precision): `p` holds
+/// Hand's parameters in the order of [`PARAMETERS`], `sin` and
+/// `cos` are those of `T`. The result is laid out as the `by_speed`
+/// methods lay out [`coefficients`]: `[M, C, K][k]`,
+/// `[A, B, C, D, E][k]` and `[BC - AD, BCD - AD^2 - B^2 E][k]`.
+#[allow(non_snake_case, clippy::all)]
+#[allow(dead_code)]
+pub fn coefficients_in<T>(
+    p: &[T; 26usize],
+    sin: impl Fn(T) -> T,
+    cos: impl Fn(T) -> T,
+) -> ([[[[T; 2]; 2]; 3usize]; 3], [[T; SPEED_TERMS]; 5], [[T; SPEED_TERMS]; 2])
+where
+    T: Copy + From<f64> + core::ops::Add<Output = T> + core::ops::Sub<Output = T>
+        + core::ops::Mul<Output = T> + core::ops::Div<Output = T>
+        + core::ops::Neg<Output = T>,
+{
+    let z = T::from(0.0);
+    let mh_t = p[10usize] * p[8usize] + p[2usize] * p[0usize];
+    let t0 = p[16usize] + p[9usize];
+    let ml_t = p[1usize] * p[0usize] + p[8usize] * t0;
+    let t1 = sin(p[18usize]);
+    let t2 = cos(p[18usize]);
+    let d = p[10usize] * t1 - p[17usize] + p[9usize] * t2;
+    let nu = p[17usize] * ml_t / p[16usize] + d * p[8usize];
+    let T_yy = p[11usize] + p[3usize] + p[10usize] * p[10usize] * p[8usize]
+        + p[2usize] * p[2usize] * p[0usize];
+    let T_zz = p[13usize] + p[5usize] + p[1usize] * p[1usize] * p[0usize]
+        + p[8usize] * t0 * t0;
+    let T_yz = p[12usize] + p[4usize] - p[10usize] * p[8usize] * t0
+        - p[2usize] * p[1usize] * p[0usize];
+    let F_ll = p[11usize] + d * d * p[8usize]
+        - t2 * (T::from(2.0) * p[12usize] * t1 + t2 * (p[11usize] - p[13usize]));
+    let F_ly = p[12usize] * t2 - p[11usize] * t1 - d * p[10usize] * p[8usize];
+    let F_lz = p[13usize] * t2 - p[12usize] * t1 + d * p[8usize] * t0;
+    let m_chi_chi = T_yy;
+    let m_chi_psi = F_ly + T_yz * p[17usize] / p[16usize];
+    let m_psi_psi = F_ll
+        + p[17usize] * (T::from(2.0) * F_lz + T_zz * p[17usize] / p[16usize])
+            / p[16usize];
+    let c0_chi_chi = T::from(0.0);
+    let t3 = p[17usize] / p[16usize] + t2;
+    let c0_chi_psi = -p[22usize] * t3 - p[23usize] * p[17usize] / p[16usize];
+    let c0_psi_chi = p[22usize] * t3 + p[23usize] * p[17usize] / p[16usize] + p[25usize];
+    let c0_psi_psi = p[21usize];
+    let c1_chi_chi = T::from(0.0);
+    let t4 = p[14usize] / p[15usize] + p[6usize] / p[7usize] + mh_t;
+    let c1_chi_psi = (T_yz * t2 - p[17usize] * t4) / p[16usize]
+        - p[14usize] * t2 / p[15usize];
+    let c1_psi_chi = p[14usize] * t3 / p[15usize]
+        + p[6usize] * p[17usize] / (p[7usize] * p[16usize]);
+    let c1_psi_psi = (F_lz * t2 + p[17usize] * (T_zz * t2 / p[16usize] + nu))
+        / p[16usize];
+    let k0_chi_chi = -(p[19usize] * mh_t);
+    let t5 = p[19usize] * nu;
+    let k0_chi_psi = t5;
+    let k0_psi_chi = t5 + p[24usize];
+    let k0_psi_psi = p[20usize] - p[19usize] * nu * t1;
+    let k1_chi_chi = T::from(0.0);
+    let k1_chi_psi = -(t2 * (p[22usize] + p[23usize]) / p[16usize]);
+    let k1_psi_chi = T::from(0.0);
+    let k1_psi_psi = p[22usize] * t1 * t2 / p[16usize];
+    let k2_chi_chi = T::from(0.0);
+    let k2_chi_psi = -(t2 * t4 / p[16usize]);
+    let k2_psi_chi = T::from(0.0);
+    let k2_psi_psi = t2 * (p[14usize] * t1 / p[15usize] + nu) / p[16usize];
+    let a0 = m_chi_chi * m_psi_psi - m_chi_psi * m_chi_psi;
+    let b0 = c0_psi_psi * m_chi_chi - m_chi_psi * (c0_chi_psi + c0_psi_chi);
+    let b1 = c1_psi_psi * m_chi_chi - m_chi_psi * (c1_chi_psi + c1_psi_chi);
+    let c0 = k0_chi_chi * m_psi_psi - c0_chi_psi * c0_psi_chi + k0_psi_psi * m_chi_chi
+        - m_chi_psi * (k0_chi_psi + k0_psi_chi);
+    let c1 = k1_psi_psi * m_chi_chi - c0_psi_chi * c1_chi_psi - k1_chi_psi * m_chi_psi
+        - c0_chi_psi * c1_psi_chi;
+    let c2 = k2_psi_psi * m_chi_chi - k2_chi_psi * m_chi_psi - c1_chi_psi * c1_psi_chi;
+    let d0 = c0_psi_psi * k0_chi_chi - c0_psi_chi * k0_chi_psi - c0_chi_psi * k0_psi_chi;
+    let d1 = c1_psi_psi * k0_chi_chi - c1_chi_psi * k0_psi_chi - c1_psi_chi * k0_chi_psi
+        - c0_psi_chi * k1_chi_psi;
+    let d2 = -c0_psi_chi * k2_chi_psi - c1_psi_chi * k1_chi_psi;
+    let d3 = -(c1_psi_chi * k2_chi_psi);
+    let e0 = k0_chi_chi * k0_psi_psi - k0_chi_psi * k0_psi_chi;
+    let e1 = k0_chi_chi * k1_psi_psi - k0_psi_chi * k1_chi_psi;
+    let e2 = k0_chi_chi * k2_psi_psi - k0_psi_chi * k2_chi_psi;
+    let v0 = b0 * c0 - a0 * d0;
+    let v1 = b0 * c1 - a0 * d1 + b1 * c0;
+    let v2 = b0 * c2 - a0 * d2 + b1 * c1;
+    let v3 = b1 * c2 - a0 * d3;
+    let r0 = -a0 * d0 * d0 - b0 * (b0 * e0 - c0 * d0);
+    let t6 = -(c0 * d1);
+    let t7 = -(c1 * d0);
+    let r1 = -b0 * (b0 * e1 + T::from(2.0) * b1 * e0 + t6 + t7)
+        - d0 * (T::from(2.0) * a0 * d1 - b1 * c0);
+    let t8 = -(c0 * d2);
+    let t9 = -(c1 * d1);
+    let t10 = -(c2 * d0);
+    let r2 = -a0 * (T::from(2.0) * d0 * d2 + d1 * d1)
+        - b0 * (b0 * e2 + T::from(2.0) * b1 * e1 + t8 + t9 + t10)
+        - b1 * (b1 * e0 + t6 + t7);
+    let r3 = b0 * (c0 * d3 + c1 * d2 + c2 * d1) - T::from(2.0) * a0 * (d0 * d3 + d1 * d2)
+        - b1 * (T::from(2.0) * b0 * e2 + b1 * e1 + t8 + t9 + t10);
+    let r4 = b0 * (c1 * d3 + c2 * d2) - a0 * (T::from(2.0) * d1 * d3 + d2 * d2)
+        - b1 * (b1 * e2 - c0 * d3 - c1 * d2 - c2 * d1);
+    let r5 = b1 * c2 * d2 - d3 * (T::from(2.0) * a0 * d2 - b0 * c2 - b1 * c1);
+    let r6 = -(d3 * (a0 * d3 - b1 * c2));
+    (
+        [
+            [[[m_chi_chi, m_chi_psi], [m_chi_psi, m_psi_psi]], [[z; 2]; 2], [[z; 2]; 2]],
+            [
+                [[c0_chi_chi, c0_chi_psi], [c0_psi_chi, c0_psi_psi]],
+                [[c1_chi_chi, c1_chi_psi], [c1_psi_chi, c1_psi_psi]],
+                [[z; 2]; 2],
+            ],
+            [
+                [[k0_chi_chi, k0_chi_psi], [k0_psi_chi, k0_psi_psi]],
+                [[k1_chi_chi, k1_chi_psi], [k1_psi_chi, k1_psi_psi]],
+                [[k2_chi_chi, k2_chi_psi], [k2_psi_chi, k2_psi_psi]],
+            ],
+        ],
+        [
+            [a0, z, z, z, z, z, z],
+            [b0, b1, z, z, z, z, z],
+            [c0, c1, c2, z, z, z, z],
+            [d0, d1, d2, d3, z, z, z],
+            [e0, e1, e2, z, z, z, z],
+        ],
+        [[v0, v1, v2, v3, z, z, z], [r0, r1, r2, r3, r4, r5, r6]],
+    )
+}

@@ -2691,3 +2691,99 @@ pub fn sensitivities(p: &Parameters) -> (Coefficients, [Coefficients; 20usize]) 
         ],
     )
 }
+/// Everything [`coefficients`] computes, by the same arithmetic in
+/// any number type `T` (intervals, high precision): `p` holds
+/// Hand's parameters in the order of [`PARAMETERS`], `sin` and
+/// `cos` are those of `T`. The result is laid out as the `by_speed`
+/// methods lay out [`coefficients`]: `[M, C, K][k]`,
+/// `[A, B, C, D, E][k]` and `[BC - AD, BCD - AD^2 - B^2 E][k]`.
+#[allow(non_snake_case, clippy::all)]
+#[allow(dead_code)]
+pub fn coefficients_in<T>(
+    p: &[T; 20usize],
+    sin: impl Fn(T) -> T,
+    cos: impl Fn(T) -> T,
+) -> ([[[[T; 2]; 2]; 3usize]; 3], [[T; SPEED_TERMS]; 5], [[T; SPEED_TERMS]; 2])
+where
+    T: Copy + From<f64> + core::ops::Add<Output = T> + core::ops::Sub<Output = T>
+        + core::ops::Mul<Output = T> + core::ops::Div<Output = T>
+        + core::ops::Neg<Output = T>,
+{
+    let z = T::from(0.0);
+    let mh_t = p[10usize] * p[8usize] + p[2usize] * p[0usize];
+    let t0 = p[16usize] + p[9usize];
+    let ml_t = p[1usize] * p[0usize] + p[8usize] * t0;
+    let H_r_V = p[6usize] / p[7usize];
+    let H_f_V = p[14usize] / p[15usize];
+    let H_t_V = H_f_V + H_r_V;
+    let t1 = sin(p[18usize]);
+    let t2 = cos(p[18usize]);
+    let d = p[10usize] * t1 - p[17usize] + p[9usize] * t2;
+    let nu = p[17usize] * ml_t / p[16usize] + d * p[8usize];
+    let T_yy = p[11usize] + p[3usize] + p[10usize] * p[10usize] * p[8usize]
+        + p[2usize] * p[2usize] * p[0usize];
+    let T_zz = p[13usize] + p[5usize] + p[1usize] * p[1usize] * p[0usize]
+        + p[8usize] * t0 * t0;
+    let T_yz = p[12usize] + p[4usize] - p[10usize] * p[8usize] * t0
+        - p[2usize] * p[1usize] * p[0usize];
+    let F_ll = p[11usize] + d * d * p[8usize]
+        - t2 * (T::from(2.0) * p[12usize] * t1 + t2 * (p[11usize] - p[13usize]));
+    let F_ly = p[12usize] * t2 - p[11usize] * t1 - d * p[10usize] * p[8usize];
+    let F_lz = p[13usize] * t2 - p[12usize] * t1 + d * p[8usize] * t0;
+    let m_chi_chi = T_yy;
+    let m_chi_psi = F_ly + T_yz * p[17usize] / p[16usize];
+    let m_psi_psi = F_ll
+        + p[17usize] * (T::from(2.0) * F_lz + T_zz * p[17usize] / p[16usize])
+            / p[16usize];
+    let c1_chi_chi = T::from(0.0);
+    let t3 = H_t_V + mh_t;
+    let c1_chi_psi = (T_yz * t2 - p[17usize] * t3) / p[16usize] - H_f_V * t2;
+    let c1_psi_chi = H_f_V * t2 + H_t_V * p[17usize] / p[16usize];
+    let c1_psi_psi = (F_lz * t2 + p[17usize] * (T_zz * t2 / p[16usize] + nu))
+        / p[16usize];
+    let k0_chi_chi = -(p[19usize] * mh_t);
+    let k0_chi_psi = p[19usize] * nu;
+    let k0_psi_psi = -(p[19usize] * nu * t1);
+    let k2_chi_chi = T::from(0.0);
+    let k2_chi_psi = -(t2 * t3 / p[16usize]);
+    let k2_psi_chi = T::from(0.0);
+    let k2_psi_psi = t2 * (H_f_V * t1 + nu) / p[16usize];
+    let a0 = m_chi_chi * m_psi_psi - m_chi_psi * m_chi_psi;
+    let t4 = c1_chi_psi + c1_psi_chi;
+    let b1 = c1_psi_psi * m_chi_chi - m_chi_psi * t4;
+    let c0 = k0_chi_chi * m_psi_psi - T::from(2.0) * k0_chi_psi * m_chi_psi
+        + k0_psi_psi * m_chi_chi;
+    let c2 = k2_psi_psi * m_chi_chi - k2_chi_psi * m_chi_psi - c1_chi_psi * c1_psi_chi;
+    let d1 = c1_psi_psi * k0_chi_chi - k0_chi_psi * t4;
+    let d3 = -(c1_psi_chi * k2_chi_psi);
+    let e0 = k0_chi_chi * k0_psi_psi - k0_chi_psi * k0_chi_psi;
+    let e2 = k0_chi_chi * k2_psi_psi - k0_chi_psi * k2_chi_psi;
+    let v1 = b1 * c0 - a0 * d1;
+    let v3 = b1 * c2 - a0 * d3;
+    let r0 = -a0 * d1 * d1 - b1 * (b1 * e0 - c0 * d1);
+    let r2 = -T::from(2.0) * a0 * d1 * d3 - b1 * (b1 * e2 - c0 * d3 - c2 * d1);
+    let r4 = -(d3 * (a0 * d3 - b1 * c2));
+    (
+        [
+            [[[m_chi_chi, m_chi_psi], [m_chi_psi, m_psi_psi]], [[z; 2]; 2], [[z; 2]; 2]],
+            [
+                [[z; 2]; 2],
+                [[c1_chi_chi, c1_chi_psi], [c1_psi_chi, c1_psi_psi]],
+                [[z; 2]; 2],
+            ],
+            [
+                [[k0_chi_chi, k0_chi_psi], [k0_chi_psi, k0_psi_psi]],
+                [[z; 2]; 2],
+                [[k2_chi_chi, k2_chi_psi], [k2_psi_chi, k2_psi_psi]],
+            ],
+        ],
+        [
+            [a0, z, z, z, z, z, z],
+            [z, b1, z, z, z, z, z],
+            [c0, z, c2, z, z, z, z],
+            [z, d1, z, d3, z, z, z],
+            [e0, z, e2, z, z, z, z],
+        ],
+        [[z, v1, z, v3, z, z, z], [z, z, r0, z, r2, z, r4]],
+    )
+}

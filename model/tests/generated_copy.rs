@@ -37,6 +37,7 @@ fn generation_is_deterministic() {
                 .additions(additions)
                 .module_name(module)
                 .sensitivities(true)
+                .generic_arithmetic(true)
                 .source()
                 .unwrap()
                 .0

@@ -178,145 +178,183 @@ impl Signs {
             start: sign_near_zero(p),
         }
     }
+}
 
-    /// The sign just above `v` (a breakpoint or 0).
-    fn after(&self, v: f64) -> i8 {
-        let flips = self.roots.iter().filter(|r| r.sign_change && r.x <= v).count();
-        if flips % 2 == 0 {
-            self.start
-        } else {
-            -self.start
+/// The Routh sequence of a model with `zero_eigenvalues` zero eigenvalues
+/// at every speed, as indices into [`CRITERIA`] (`A`..`E` 0..5, (4.6) 5,
+/// (4.7a) 6), and the oscillation `(position in the sequence, numerator,
+/// denominator)`: an oscillatory crossing is at a sign change of the
+/// sequence's polynomial at that position, with `w^2 = a[num] / a[den]`.
+///
+/// `P(s) = s^z (a0 s^n + ... + an)`: the first column of Routh's array has
+/// the signs of a0, a1, Delta2 a1, Delta3 Delta2, a4 (n = 4), of a0, a1,
+/// Delta2 a1, a3 (n = 3), of a0, a1, a2 (n = 2); Delta2 is the same
+/// polynomial for n = 3 and 4.
+pub fn routh_sequence(zero_eigenvalues: usize) -> (ArrayVec<usize, 5>, Option<(usize, usize, usize)>) {
+    match 4 - zero_eigenvalues.min(4) {
+        4 => ([0, 1, 5, 6, 4].into(), Some((3, 3, 1))),
+        3 => (ArrayVec::from_iter([0, 1, 5, 3]), Some((2, 2, 0))),
+        2 => (ArrayVec::from_iter([0, 1, 2]), Some((1, 2, 0))),
+        1 => (ArrayVec::from_iter([0, 1]), None),
+        _ => (ArrayVec::from_iter([0]), None),
+    }
+}
+
+/// A speed where polynomials of the Routh sequence change sign, with what
+/// the crossings there depend on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Breakpoint {
+    /// The speed, base units.
+    pub speed: f64,
+    /// Which polynomials of the sequence change sign there.
+    pub changes: [bool; 5],
+    /// The sign of `w^2 = a[num] / a[den]` there (the oscillation's).
+    pub w2_sign: i8,
+    /// `w^2` itself, for the frequency.
+    pub w2: f64,
+    /// The sign of `a(n-1)` there, the last coefficient but one.
+    pub lower: i8,
+}
+
+/// The stable intervals and crossings from the signs of the Routh sequence
+/// just above zero (`start`) and its breakpoints, ascending: the unstable
+/// count between breakpoints from Routh's first column, zero in a stable
+/// interval. Shared by the `f64` analysis and the certified one.
+pub fn sweep(
+    start: &[i8],
+    n: usize,
+    oscillation: Option<(usize, usize, usize)>,
+    stable_possible: bool,
+    breakpoints: &[Breakpoint],
+) -> (ArrayVec<Interval, MAX_EVENTS>, ArrayVec<Crossing, MAX_EVENTS>) {
+    let len = start.len();
+    let mut current = [0i8; 5];
+    current[..len].copy_from_slice(start);
+    // counts[0]: below the first breakpoint; counts[i + 1]: just above breakpoint i.
+    let mut counts: ArrayVec<usize, 33> = ArrayVec::new();
+    counts.push(routh_count(&current[..len]));
+    for b in breakpoints {
+        for (slot, change) in current[..len].iter_mut().zip(b.changes) {
+            if change {
+                *slot *= -1;
+            }
+        }
+        counts.push(routh_count(&current[..len]));
+    }
+    let mut intervals = ArrayVec::new();
+    if stable_possible {
+        for (i, &count) in counts.iter().enumerate() {
+            if count == 0 {
+                let low = if i == 0 { 0.0 } else { breakpoints[i - 1].speed };
+                intervals.push(Interval {
+                    low,
+                    high: breakpoints.get(i).map(|b| b.speed),
+                });
+            }
         }
     }
-
-    fn changes_at(&self, v: f64) -> bool {
-        self.roots.iter().any(|r| r.sign_change && r.x == v)
+    let mut crossings = ArrayVec::new();
+    if n == 0 || len <= n {
+        return (intervals, crossings);
     }
+    // The sign of the last polynomial just above each breakpoint.
+    let mut last = start[n];
+    for (i, b) in breakpoints.iter().enumerate() {
+        let change = counts[i + 1] as i64 - counts[i] as i64;
+        let mut rest = change;
+        if b.changes[n] {
+            last = -last;
+            // s ~ -an / a(n-1): stabilizing when an turns to a(n-1)'s sign.
+            let direction = if b.lower != 0 {
+                if (last > 0) == (b.lower > 0) {
+                    Direction::Stabilizing
+                } else {
+                    Direction::Destabilizing
+                }
+            } else if change < 0 {
+                Direction::Stabilizing
+            } else {
+                Direction::Destabilizing
+            };
+            rest -= if direction == Direction::Stabilizing { -1 } else { 1 };
+            crossings.push(Crossing {
+                speed: b.speed,
+                mode: Mode::Real,
+                direction,
+                frequency: 0.0,
+            });
+        }
+        if let Some((index, _, _)) = oscillation {
+            if b.changes[index] && b.w2_sign > 0 && rest != 0 {
+                crossings.push(Crossing {
+                    speed: b.speed,
+                    mode: Mode::Oscillatory,
+                    direction: if rest < 0 {
+                        Direction::Stabilizing
+                    } else {
+                        Direction::Destabilizing
+                    },
+                    frequency: b.w2.sqrt(),
+                });
+            }
+        }
+    }
+    (intervals, crossings)
+}
+
+/// The criteria identically zero, and the count of eigenvalues zero at
+/// every speed (`E`, then `D`, ... identically zero), from which of the
+/// seven criteria vanish.
+pub fn zero_structure(zero: [bool; 7]) -> (ArrayVec<&'static str, 7>, usize) {
+    let identically_zero = CRITERIA.iter().zip(zero).filter(|(_, z)| *z).map(|(n, _)| *n).collect();
+    let zero_eigenvalues = zero[..5].iter().rev().take_while(|z| **z).count().min(4);
+    (identically_zero, zero_eigenvalues)
 }
 
 /// The closed-form analysis of `model`. Allocates nothing.
 pub fn analyse(model: &SpeedModel) -> Hurwitz {
     // Coefficients zero to rounding are exactly zero already (the model
     // cleans them when it is made).
-    let a = model.characteristic();
-    let [d2, d3] = model.hurwitz();
-    let zero = |p: &SpeedPolynomial| p.iter().all(|c| *c == 0.0);
-    let identically_zero: ArrayVec<&'static str, 7> = a
-        .iter()
-        .chain([d2, d3])
-        .zip(CRITERIA)
-        .filter(|(p, _)| zero(p))
-        .map(|(_, n)| n)
-        .collect();
-    // P(s) = s^z (a0 s^n + ... + an): the first column of Routh's array has
-    // the signs of a0, a1, Delta2 a1, Delta3 Delta2, a4 (n = 4), of
-    // a0, a1, Delta2 a1, a3 (n = 3), of a0, a1, a2 (n = 2); Delta2 is the
-    // same polynomial for n = 3 and 4. An oscillatory crossing is at a root
-    // of the next-to-last determinant, with w^2 = a[num] / a[den].
-    let zero_eigenvalues = a.iter().rev().take_while(|p| zero(p)).count().min(4);
+    let criteria = model.criteria_polynomials();
+    let zero = criteria.map(|p| p.iter().all(|c| *c == 0.0));
+    let (identically_zero, zero_eigenvalues) = zero_structure(zero);
+    let (sequence, oscillation) = routh_sequence(zero_eigenvalues);
     let n = 4 - zero_eigenvalues;
-    let (sequence, oscillation): (ArrayVec<&SpeedPolynomial, 5>, Option<(usize, usize, usize)>) = match n {
-        4 => ([&a[0], &a[1], d2, d3, &a[4]].into(), Some((3, 3, 1))),
-        3 => (ArrayVec::from_iter([&a[0], &a[1], d2, &a[3]]), Some((2, 2, 0))),
-        2 => (ArrayVec::from_iter([&a[0], &a[1], &a[2]]), Some((1, 2, 0))),
-        1 => (ArrayVec::from_iter([&a[0], &a[1]]), None),
-        _ => (ArrayVec::from_iter([&a[0]]), None),
-    };
-    let signs: ArrayVec<Signs, 5> = sequence.iter().map(|p| Signs::of(p)).collect();
-    let degenerate = sequence.iter().any(|p| zero(p));
+    let signs: ArrayVec<Signs, 5> = sequence.iter().map(|&k| Signs::of(&criteria[k])).collect();
+    let degenerate = sequence.iter().any(|&k| zero[k]);
 
-    // Breakpoints: every positive root of a polynomial of the sequence,
-    // with the signs of the sequence updated in one sweep across them.
+    // Breakpoints: every positive root of a polynomial of the sequence.
     let mut events: ArrayVec<(f64, usize, bool), 32> = ArrayVec::new();
     for (k, x) in signs.iter().enumerate() {
         events.extend(x.roots.iter().map(|r| (r.x, k, r.sign_change)));
     }
     events.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
-    let mut current = [0i8; 5];
-    for (slot, x) in current.iter_mut().zip(&signs) {
-        *slot = x.start;
-    }
-    let len = signs.len();
-    let mut breaks: ArrayVec<f64, 32> = ArrayVec::new();
-    // counts[0]: below the first breakpoint; counts[i + 1]: just above breaks[i].
-    let mut counts: ArrayVec<usize, 33> = ArrayVec::new();
-    counts.push(routh_count(&current[..len]));
+    let a = model.characteristic();
+    let mut breakpoints: ArrayVec<Breakpoint, 32> = ArrayVec::new();
     let mut i = 0;
     while i < events.len() {
         let v = events[i].0;
+        let mut changes = [false; 5];
         while i < events.len() && events[i].0 == v {
-            if events[i].2 {
-                current[events[i].1] *= -1;
-            }
+            changes[events[i].1] ^= events[i].2;
             i += 1;
         }
-        breaks.push(v);
-        counts.push(routh_count(&current[..len]));
+        let sign = |x: f64| (x > 0.0) as i8 - (x < 0.0) as i8;
+        let w2 = oscillation.map_or(0.0, |(_, num, den)| eval(&a[num], v) / eval(&a[den], v));
+        breakpoints.push(Breakpoint {
+            speed: v,
+            changes,
+            w2_sign: sign(w2),
+            w2,
+            lower: if n > 0 { sign(eval(&a[n - 1], v)) } else { 0 },
+        });
     }
-
-    let mut intervals = ArrayVec::new();
-    if zero_eigenvalues == 0 && !degenerate {
-        for (i, &count) in counts.iter().enumerate() {
-            if count == 0 {
-                let low = if i == 0 { 0.0 } else { breaks[i - 1] };
-                intervals.push(Interval {
-                    low,
-                    high: breaks.get(i).copied(),
-                });
-            }
-        }
-    }
-
-    let mut crossings = ArrayVec::new();
-    if !degenerate && n > 0 {
-        let last = &signs[n];
-        for (i, &v) in breaks.iter().enumerate() {
-            let change = counts[i + 1] as i64 - counts[i] as i64;
-            let mut rest = change;
-            if last.changes_at(v) {
-                // s ~ -an / a(n-1): stabilizing when an turns to a(n-1)'s sign.
-                let after = last.after(v);
-                let lower = eval(&a[n - 1], v);
-                let direction = if lower != 0.0 {
-                    if (after > 0) == (lower > 0.0) {
-                        Direction::Stabilizing
-                    } else {
-                        Direction::Destabilizing
-                    }
-                } else if change < 0 {
-                    Direction::Stabilizing
-                } else {
-                    Direction::Destabilizing
-                };
-                rest -= if direction == Direction::Stabilizing {
-                    -1
-                } else {
-                    1
-                };
-                crossings.push(Crossing {
-                    speed: v,
-                    mode: Mode::Real,
-                    direction,
-                    frequency: 0.0,
-                });
-            }
-            if let Some((index, num, den)) = oscillation {
-                let w2 = eval(&a[num], v) / eval(&a[den], v);
-                if signs[index].changes_at(v) && w2 > 0.0 && rest != 0 {
-                    crossings.push(Crossing {
-                        speed: v,
-                        mode: Mode::Oscillatory,
-                        direction: if rest < 0 {
-                            Direction::Stabilizing
-                        } else {
-                            Direction::Destabilizing
-                        },
-                        frequency: w2.sqrt(),
-                    });
-                }
-            }
-        }
-    }
+    let start: ArrayVec<i8, 5> = signs.iter().map(|s| s.start).collect();
+    let (intervals, crossings) = if degenerate {
+        (ArrayVec::new(), ArrayVec::new())
+    } else {
+        sweep(&start, n, oscillation, zero_eigenvalues == 0, &breakpoints)
+    };
     Hurwitz {
         identically_zero,
         zero_eigenvalues,

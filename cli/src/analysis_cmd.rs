@@ -162,6 +162,7 @@ fn stability_text(report: &Stability) -> String {
         );
     }
     o += &format!("  {}\n", text::intervals(h, report.factor, units.table_speed()));
+    o += &text::certification(&report.certified, report.factor, units.table_speed());
     let agree = report.analysis.eigenvalues_agree();
     o += &format!(
         "  eigenvalue check at {} speeds (inside and between the intervals): {}\n",

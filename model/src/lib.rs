@@ -32,6 +32,7 @@ pub const GENERATED_SOURCES: [(&str, &str); 2] = [
 ];
 
 pub mod benchmark;
+pub mod certify;
 pub mod design;
 pub mod error;
 pub mod files;

@@ -19,6 +19,7 @@ pub use crate::error::ParameterError;
 pub use crate::form::Form;
 
 use crate::benchmark::Benchmark;
+use crate::certify::{self, Certified};
 use crate::design::{Augmentation, Design};
 use crate::error::Position;
 use crate::files::{self, Document, FileFormat, Origin, Value};
@@ -389,6 +390,13 @@ impl ParameterSet {
             })
         });
         result.map_err(|e| self.locate(e))
+    }
+
+    /// The crossing structure of this set's design certified for its
+    /// values as written ([`crate::certify`]); `model` is the design's
+    /// rounded model ([`Conversion::model`]).
+    pub fn certify(&self, model: &SpeedModel) -> Result<Certified, ParameterError> {
+        certify::analyse(&self.form_values(), model).map_err(|v| self.locate(v.into()))
     }
 
     /// The values in the form's order, absent optional ones at their defaults.

@@ -18,7 +18,8 @@ pub struct Sample {
     pub speed: f64,
     /// Whether every eigenvalue's real part is negative there.
     pub stable: bool,
-    /// Whether that agrees with the closed-form intervals.
+    /// Whether that agrees with the closed-form intervals (a real part
+    /// within rounding of zero agrees with either).
     pub agrees: bool,
 }
 
@@ -84,20 +85,30 @@ fn samples(model: &SpeedModel, h: &Hurwitz) -> Vec<f64> {
 
 /// The closed-form analysis, cross-checked against eigenvalues.
 pub fn analyse(model: &SpeedModel) -> Result<Analysis, SystemError> {
-    let hurwitz = hurwitz::analyse(model);
+    analyse_certified(model, hurwitz::analyse(model))
+}
+
+/// `hurwitz`, the analysis of `model` (certified: [`crate::certify`]),
+/// cross-checked against eigenvalues. An eigenvalue whose real part is
+/// within `1e-9` of the largest modulus of zero decides nothing: the
+/// eigenvalues are not certain of its sign (with `E` identically zero the
+/// exact zero eigenvalue computes as `+-1e-17`; a certified stable
+/// interval can have a margin of `1e-9`), so a sample disagrees only where
+/// the eigenvalues are clearly on the other side.
+pub fn analyse_certified(model: &SpeedModel, hurwitz: Hurwitz) -> Result<Analysis, SystemError> {
     let mut cross_check = Vec::new();
     for speed in samples(model, &hurwitz) {
         let inside = hurwitz.is_stable(speed);
         let eig = model.eigenvalues_general(speed)?;
-        // A real part within rounding of zero is not negative: with E
-        // identically zero the exact zero eigenvalue computes as +-1e-17.
         let size = eig.iter().map(|z| z.norm()).fold(1.0, f64::max);
-        let stable = eig.iter().all(|z| z.re < -1e-9 * size);
-        cross_check.push(Sample {
-            speed,
-            stable,
-            agrees: stable == inside,
-        });
+        let largest = eig.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+        let tolerance = 1e-9 * size;
+        let stable = largest < -tolerance;
+        let agrees = match inside {
+            true => largest <= tolerance,
+            false => largest >= -tolerance,
+        };
+        cross_check.push(Sample { speed, stable, agrees });
     }
     Ok(Analysis { hurwitz, cross_check })
 }

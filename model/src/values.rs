@@ -331,18 +331,20 @@ impl FormValues {
 
     /// [`FormValues::hand`] with the sines and cosines of `known` angles.
     fn hand_with(&self, known: &Angles) -> Result<Parameters, Violation> {
-        let hand = self.convert(|i| self.values[i], |x| known.sin_cos(x))?;
+        let angle = self.units.angle_factor();
+        let hand = self.convert(|i| self.values[i], angle, |x| known.sin_cos(x))?;
         Ok(Parameters::from_values(&hand))
     }
 
     /// The one conversion, on any [`Scalar`]: `value(i)` is the `i`-th
-    /// value of the array, `sin_cos` of an angle in radians.
+    /// value of the array, `angle` radians per angle unit, `sin_cos` of an
+    /// angle in radians.
     fn convert<T: Scalar>(
         &self,
         value: impl Fn(usize) -> T,
+        angle: T,
         sin_cos: impl Fn(T) -> (T, T),
     ) -> Result<[T; HAND_PARAMETERS], Violation> {
-        let angle = self.units.angle_factor();
         match self.form {
             Form::AppendixB => Ok(appendix_b(std::array::from_fn(value), angle, sin_cos)),
             Form::Tensor => Ok(tensor(std::array::from_fn(value), angle)),
@@ -359,7 +361,26 @@ impl FormValues {
             true => Dual::variable(self.values[i]),
             false => Dual::from(self.values[i]),
         };
-        Ok(self.convert(seeded, Dual::sin_cos)?.map(|d| d.derivative))
+        let angle = Dual::from(self.units.angle_factor());
+        Ok(self.convert(seeded, angle, Dual::sin_cos)?.map(|d| d.derivative))
+    }
+
+    /// Hand's parameters and then the additions' values, in any
+    /// [`Scalar`] (enclosures of the decimals as written): `value` makes
+    /// each of the form's values one, `angle` is radians per angle unit.
+    pub(crate) fn parameters_in<T: Scalar>(
+        &self,
+        value: impl Fn(f64) -> T,
+        angle: T,
+    ) -> Result<([T; HAND_PARAMETERS], [T; 6]), Violation> {
+        let hand = self.convert(|i| value(self.values[i]), angle, T::sin_cos)?;
+        let at = self.form.required().len() + 1;
+        Ok((hand, std::array::from_fn(|i| value(self.values[at + i]))))
+    }
+
+    /// The units.
+    pub(crate) fn units(&self) -> Units {
+        self.units
     }
 
     /// Hand's parameters and the additions.
@@ -484,15 +505,14 @@ impl Angles {
 
 /// The angles of Appendix B's inputs in radians: the rear and front parts'
 /// principal axes `alpha_r`, `alpha_f`, and the steering axis `lambda`.
-fn appendix_b_angles<T: Scalar>(v: &[T; 18], angle: f64) -> [T; 3] {
+fn appendix_b_angles<T: Scalar>(v: &[T; 18], angle: T) -> [T; 3] {
     let [_, _, _, _, _, alpha_r, _, _, lambda, _, _, _, _, _, alpha_f, _, _, _] = *v;
-    let angle = T::from(angle);
     [alpha_r * angle, alpha_f * angle, lambda * angle]
 }
 
 /// Appendix B's 17 inputs (in [`Form::required`]'s order) and `g`, with
 /// `angle` radians per angle unit and `sin_cos` of an angle in radians.
-fn appendix_b<T: Scalar>(v: [T; 18], angle: f64, sin_cos: impl Fn(T) -> (T, T)) -> [T; HAND_PARAMETERS] {
+fn appendix_b<T: Scalar>(v: [T; 18], angle: T, sin_cos: impl Fn(T) -> (T, T)) -> [T; HAND_PARAMETERS] {
     let [alpha_r, alpha_f, lambda] = appendix_b_angles(&v, angle);
     let [m_r, l_r, h_r, r_yp, r_zp, _, c_w, cf, _, m_f, d, u, f_yp, f_zp, _, cr_over_ar, cf_over_af, g] = v;
     // Principal inertias at angle alpha (Appendix B, corrected listing).
@@ -518,15 +538,15 @@ fn appendix_b<T: Scalar>(v: [T; 18], angle: f64, sin_cos: impl Fn(T) -> (T, T)) 
             m_r, l_r, h_r, r_yy, r_yz, r_zz, cr_over_ar, one, m_f, l_f, h_f, f_yy, f_yz, f_zz, cf_over_af,
             one, c_w, cf, lambda, g,
         ],
-        1.0,
+        one,
     )
 }
 
 /// Hand's tensor components (in [`Form::required`]'s order) and `g`: his
 /// parameters in [`Parameters`]' order, the steering tilt in radians.
-fn tensor<T: Scalar>(v: [T; 20], angle: f64) -> [T; HAND_PARAMETERS] {
+fn tensor<T: Scalar>(v: [T; 20], angle: T) -> [T; HAND_PARAMETERS] {
     let mut out = v;
-    out[18] = v[18] * T::from(angle);
+    out[18] = v[18] * angle;
     out
 }
 

@@ -10,7 +10,6 @@ use pyo3::types::{PyDict, PyFloat};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use whipple_model::design::Augmentation;
-use whipple_model::hurwitz;
 use whipple_model::params::{Form, ParameterSet};
 use whipple_model::units::Units;
 use whipple_report::eigen::{self, check_requested};
@@ -317,10 +316,9 @@ impl Bicycle {
             r.speeds().map_err(Error::from)?;
         }
         let factor = units.table_speed_factor();
-        let model = &this.source.conversion.model;
         Ok(Stability::new(
             slf.clone().unbind(),
-            hurwitz::analyse(model),
+            this.source.certified().hurwitz,
             range,
             factor,
             units.table_speed(),
@@ -331,9 +329,8 @@ impl Bicycle {
     /// in m/s (`plot_eigenvalues`).
     fn _stability_si(slf: &Bound<'_, Self>) -> Stability {
         let this = slf.get();
-        let model = &this.source.conversion.model;
         let factor = this.unit_system().per_metre_per_second();
-        Stability::new(slf.clone().unbind(), hurwitz::analyse(model), None, factor, "m/s")
+        Stability::new(slf.clone().unbind(), this.source.certified().hurwitz, None, factor, "m/s")
     }
 
     /// The modes at each speed (the bicycle's `speed_unit`, as the CLI's

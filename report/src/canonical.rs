@@ -9,7 +9,8 @@ use crate::text;
 use crate::{ReportError, Source};
 use serde_json::{json, Value};
 use whipple_model::benchmark::Canonical;
-use whipple_model::hurwitz::{self, Hurwitz};
+use whipple_model::certify::Certified;
+use whipple_model::hurwitz::Hurwitz;
 use whipple_model::number::fixed;
 use whipple_model::plausibility::Warning;
 use whipple_model::system::Complex;
@@ -27,8 +28,10 @@ pub struct CanonicalReport<'a> {
     pub canonical: Canonical,
     /// The eigenvalues at each requested speed (m/s).
     pub eigenvalues: Vec<(f64, [Complex; 4])>,
-    /// The closed-form analysis (no eigenvalue cross-check).
+    /// The closed-form analysis, certified (no eigenvalue cross-check).
     pub hurwitz: Hurwitz,
+    /// How it was certified (its `hurwitz` is the one above).
+    pub certified: Certified,
     /// Base speed units per m/s.
     pub to_base: f64,
     /// The parameters' warnings and the analysis's.
@@ -44,13 +47,15 @@ impl<'a> CanonicalReport<'a> {
         let to_base = source.set.units.per_metre_per_second();
         check_speeds(&model, "--speeds", speeds, to_base, "m/s")?;
         let eigenvalues = eigen::series(source, "--speeds", speeds, to_base, "m/s")?;
-        let hurwitz = hurwitz::analyse(&model);
+        let certified = source.certified();
+        let hurwitz = certified.hurwitz.clone();
         Ok(CanonicalReport {
             source,
             canonical,
             eigenvalues,
             warnings: source.warnings(&hurwitz.intervals),
             hurwitz,
+            certified,
             to_base,
         })
     }
@@ -100,6 +105,9 @@ impl<'a> CanonicalReport<'a> {
         });
         for (name, a) in self.blocks(true) {
             v[name] = m(a);
+        }
+        for (key, value) in json::certification(&self.certified, self.to_base) {
+            v[key] = value;
         }
         v
     }
@@ -154,6 +162,7 @@ impl<'a> CanonicalReport<'a> {
         }
         o += "\nStable speeds (exact):\n";
         o += &format!("  {}\n", text::intervals(h, self.to_base, "m/s"));
+        o += &text::certification(&self.certified, self.to_base, "m/s");
         o += &text::crossings(h, self.to_base, "m/s");
         o
     }

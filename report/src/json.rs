@@ -3,6 +3,7 @@
 
 use crate::source::Source;
 use serde_json::{json, Value};
+use whipple_model::certify::Certified;
 use whipple_model::design::Augmentation;
 use whipple_model::hurwitz::{Crossing, Interval};
 use whipple_model::number::compact;
@@ -22,6 +23,22 @@ pub fn crossings(crossings: &[Crossing], factor: f64) -> Value {
             })
         })
         .collect()
+}
+
+/// Where the certified analysis could not decide (`conditioning`: speed
+/// ranges `{low, high}` divided by `factor`, empty when certified) and the
+/// bits of the arithmetic that decided it (`certified_precision`, null when
+/// nothing did): two keys every report with stable speeds has.
+pub fn certification(c: &Certified, factor: f64) -> [(&'static str, Value); 2] {
+    let ranges: Vec<Value> = c
+        .conditioning
+        .iter()
+        .map(|r| json!({ "low": r.low / factor, "high": r.high / factor }))
+        .collect();
+    [
+        ("conditioning", Value::Array(ranges)),
+        ("certified_precision", json!(c.precision)),
+    ]
 }
 
 /// The stable intervals as `[low, high]` pairs (`high` null when unbounded).

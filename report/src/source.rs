@@ -1,6 +1,8 @@
 //! Where a bicycle's parameters come from (a preset, a file, or values
 //! given directly), validated and converted once.
 
+use whipple_model::certify::Certified;
+use whipple_model::hurwitz;
 use std::path::Path;
 use whipple_model::hurwitz::Interval;
 use whipple_model::params::{Conversion, ParameterError, ParameterSet};
@@ -98,6 +100,16 @@ impl Source {
             set,
             conversion,
         })
+    }
+
+    /// The stable speeds and crossings certified for the values as written
+    /// ([`whipple_model::certify`]): the one answer every report gives.
+    pub fn certified(&self) -> Certified {
+        let model = &self.conversion.model;
+        // The set converted once already, so it converts again.
+        self.set
+            .certify(model)
+            .unwrap_or_else(|_| Certified::uncertified(hurwitz::analyse(model)))
     }
 
     /// The parameters' warnings and one for stable speeds faster than sound.

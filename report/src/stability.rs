@@ -9,7 +9,8 @@ use whipple_model::finite;
 use whipple_model::hurwitz::{criteria, violated, CRITERIA};
 use whipple_model::number::compact;
 use whipple_model::plausibility::Warning;
-use whipple_model::stability::{analyse, Analysis};
+use whipple_model::certify::Certified;
+use whipple_model::stability::{analyse_certified, Analysis};
 use whipple_model::system::{SpeedModel, SystemError, ROUTH_DEGREES};
 use whipple_model::units::Units;
 
@@ -193,8 +194,10 @@ pub type Row = (f64, [f64; 7], [bool; 7]);
 pub struct Stability<'a> {
     /// The bicycle.
     pub source: &'a Source,
-    /// The closed-form analysis and its eigenvalue cross-check.
+    /// The closed-form analysis (certified) and its eigenvalue cross-check.
     pub analysis: Analysis,
+    /// How the analysis was certified (its `hurwitz` is `analysis.hurwitz`).
+    pub certified: Certified,
     /// The criteria at the table's speeds.
     pub rows: Vec<Row>,
     /// Base speed units per table speed unit.
@@ -212,7 +215,8 @@ impl<'a> Stability<'a> {
         let speeds = range.unwrap_or_else(|| default_range(units)).speeds()?;
         let option = if speeds.len() > 1 { "--to" } else { "--from" };
         check_speeds(&model, option, &speeds, factor, units.table_speed())?;
-        let analysis = analyse(&model).map_err(|error| ReportError::System {
+        let certified = source.certified();
+        let analysis = analyse_certified(&model, certified.hurwitz.clone()).map_err(|error| ReportError::System {
             name: source.name.clone(),
             error,
         })?;
@@ -227,6 +231,7 @@ impl<'a> Stability<'a> {
             source,
             warnings: source.warnings(&analysis.hurwitz.intervals),
             analysis,
+            certified,
             rows,
             factor,
         })
@@ -262,7 +267,7 @@ impl<'a> Stability<'a> {
             })
             .collect();
         let shift = json::routh7_shift(model);
-        json!({
+        let mut v = json!({
             "name": source.name,
             "source": source.description,
             "model": json::model_description(source),
@@ -290,6 +295,10 @@ impl<'a> Stability<'a> {
                 "samples": self.analysis.cross_check.iter().map(|c| json!({ "speed": c.speed / factor, "stable": c.stable, "agrees": c.agrees })).collect::<Vec<_>>(),
             },
             "table": table,
-        })
+        });
+        for (key, value) in json::certification(&self.certified, factor) {
+            v[key] = value;
+        }
+        v
     }
 }

@@ -2,6 +2,7 @@
 //! intervals and crossings, numbers in fixed-width form
 //! ([`whipple_model::number::fixed`]).
 
+use whipple_model::certify::Certified;
 use whipple_model::hurwitz::{self, Hurwitz};
 use whipple_model::number::fixed;
 
@@ -18,6 +19,29 @@ pub fn intervals(h: &Hurwitz, factor: f64, unit: &str) -> String {
         })
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// How the stable speeds were certified, as a text line (speeds divided by
+/// `factor`, in `unit`).
+pub fn certification(c: &Certified, factor: f64, unit: &str) -> String {
+    match c.precision {
+        Some(53) => "  certified for the parameters as written (f64 interval arithmetic)
+".into(),
+        Some(bits) => format!("  certified for the parameters as written ({bits}-bit interval arithmetic)
+"),
+        None => {
+            let ranges: Vec<String> = c
+                .conditioning
+                .iter()
+                .map(|r| format!("{} to {} {unit}", fixed(r.low / factor, 6), fixed(r.high / factor, 6)))
+                .collect();
+            format!(
+                "  NOT certified: between {} the crossings coincide to about 1e-36 (a degenerate design); \
+                 the answer above is exact only for the rounded coefficients there\n",
+                ranges.join(", ")
+            )
+        }
+    }
 }
 
 /// The crossings, the weave and the capsize speed, as text lines.

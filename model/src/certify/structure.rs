@@ -326,33 +326,61 @@ pub fn decide<W: Numbers>(w: &W, problem: Problem<'_, W::N>) -> Result<(Hurwitz,
         }
     };
     let middles: Vec<f64> = decided.iter().map(|b| reduced.value(2 * b.c + 1, b.d + 1)).collect();
-    let spans: Vec<(f64, f64, f64)> = decided
-        .iter()
-        .zip(&middles)
-        .map(|(b, &m)| {
-            let (lo, hi) = span(&reduced, b.c, b.d);
-            (m, lo, hi)
-        })
-        .collect();
-    if agrees(problem.rounded, &structure(&middles), &spans) {
+    // A rounded speed stands for breakpoint i if the root is certainly
+    // within SPEED_TOLERANCE of it.
+    let near = |x: f64, i: usize| brackets(w, &reduced, &sequence, decided[i], x);
+    if agrees(problem.rounded, &structure(&middles), &middles, near) {
         return Ok((problem.rounded.clone(), true));
     }
-    let speeds: Vec<f64> = decided.iter().map(|b| refine(w, &reduced, &sequence, *b)).collect();
+    let mut speeds = Vec::new();
+    for b in &decided {
+        let (speed, lo, hi) = refine(w, &reduced, &sequence, *b);
+        if hi - lo > SPEED_TOLERANCE * speed && !problem.zero_if_unsure {
+            return Err(Undecided::Coefficient);
+        }
+        speeds.push(speed);
+    }
     hurwitz = structure(&speeds);
     Ok((hurwitz, false))
 }
 
-/// Whether `rounded` has the structure `certified`: the same zeros,
-/// intervals and crossings, each speed inside the enclosure
-/// `(speed, low, high)` of the certified one in its place.
-fn agrees(rounded: &Hurwitz, certified: &Hurwitz, enclosures: &[(f64, f64, f64)]) -> bool {
-    let c = certified;
-    let inside = |x: f64, y: f64| {
-        x == y
-            || enclosures
-                .iter()
-                .any(|&(v, lo, hi)| v == y && lo <= x && x <= hi)
+/// How close (relative) a reported speed is certain to be to the exact one.
+pub const SPEED_TOLERANCE: f64 = 1e-12;
+
+/// Whether the root of breakpoint `b` is certainly within
+/// [`SPEED_TOLERANCE`] of the speed `v`: the polynomial changing sign there
+/// has certain, opposite signs on either side of `v`.
+fn brackets<W: Numbers>(w: &W, r: &Reduced<W::N>, sequence: &[usize], b: Decided, v: f64) -> bool {
+    let k = sequence[b.k];
+    let at = |v: f64| {
+        let x = if r.even { v * v } else { v };
+        let (c, e) = decompose(ldexp(x, -r.bound));
+        horner(&r.polys[k], w.dyadic(c, e)).sign().filter(|s| *s != 0)
     };
+    let (lo, hi) = (v * (1.0 - SPEED_TOLERANCE), v * (1.0 + SPEED_TOLERANCE));
+    matches!((at(lo), at(hi)), (Some(a), Some(b)) if a != b)
+}
+
+/// `x = c 2^e` exactly, for finite `x >= 0`.
+fn decompose(x: f64) -> (u128, i32) {
+    if x == 0.0 {
+        return (0, 0);
+    }
+    let bits = x.to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i32;
+    let frac = bits & ((1u64 << 52) - 1);
+    match exp {
+        0 => (u128::from(frac), -1074),
+        _ => (u128::from(frac | (1u64 << 52)), exp - 1075),
+    }
+}
+
+/// Whether `rounded` has the structure `certified`: the same zeros,
+/// intervals and crossings, each speed `near` the breakpoint (by its
+/// position in `speeds`) in its place.
+fn agrees(rounded: &Hurwitz, certified: &Hurwitz, speeds: &[f64], near: impl Fn(f64, usize) -> bool) -> bool {
+    let c = certified;
+    let inside = |x: f64, y: f64| x == y || speeds.iter().position(|s| *s == y).is_some_and(|i| near(x, i));
     rounded.identically_zero == c.identically_zero
         && rounded.zero_eigenvalues == c.zero_eigenvalues
         && rounded.intervals.len() == c.intervals.len()
@@ -468,9 +496,10 @@ fn classify<W: Numbers>(
     }
 }
 
-/// The speed of a decided breakpoint, its interval halved until its ends
-/// are adjacent in `f64` or the sign at the midpoint is no longer certain.
-fn refine<W: Numbers>(w: &W, r: &Reduced<W::N>, sequence: &[usize], b: Decided) -> f64 {
+/// The speed of a decided breakpoint and the speeds certain to bound it,
+/// its interval halved until its ends are adjacent in `f64` or the sign at
+/// the midpoint is no longer certain.
+fn refine<W: Numbers>(w: &W, r: &Reduced<W::N>, sequence: &[usize], b: Decided) -> (f64, f64, f64) {
     let (mut c, mut d) = (b.c, b.d);
     while d < 126 {
         let (lo, hi) = (r.value(c, d), r.value(c + 1, d));
@@ -482,5 +511,6 @@ fn refine<W: Numbers>(w: &W, r: &Reduced<W::N>, sequence: &[usize], b: Decided) 
             None => break,
         }
     }
-    r.value(2 * c + 1, d + 1)
+    let (lo, hi) = span(r, c, d);
+    (r.value(2 * c + 1, d + 1), lo, hi)
 }

@@ -514,3 +514,87 @@ fn refine<W: Numbers>(w: &W, r: &Reduced<W::N>, sequence: &[usize], b: Decided) 
     let (lo, hi) = span(r, c, d);
     (r.value(2 * c + 1, d + 1), lo, hi)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::certify::bounds::Bounds;
+    use crate::certify::precise::Workspace;
+
+    /// `A = 1, B = V, C = 2 + V^2, D = V + 4 V^3, E = e0 + 3 V^2` with
+    /// their Hurwitz determinants (exact in `f64`): with `e0 = -1`, `E` and
+    /// `BC - AD` both vanish at `V^2 = 1/3`, so a zero eigenvalue and the
+    /// pair `+-i w` cross there at once (weave and capsize at one speed,
+    /// exactly; at a speed no halving of the root bound reaches).
+    fn criteria(e0: f64) -> [SpeedPolynomial; 7] {
+        let mul = |a: &SpeedPolynomial, b: &SpeedPolynomial| {
+            let mut out = [0.0; 7];
+            for (i, x) in a.iter().enumerate() {
+                for (j, y) in b.iter().enumerate() {
+                    if i + j < 7 {
+                        out[i + j] += x * y;
+                    }
+                }
+            }
+            out
+        };
+        let sub = |a: SpeedPolynomial, b: SpeedPolynomial| std::array::from_fn(|k| a[k] - b[k]);
+        let a = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let b = [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let c = [2.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+        let d = [0.0, 1.0, 0.0, 4.0, 0.0, 0.0, 0.0];
+        let e = [e0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0];
+        let d2 = sub(mul(&b, &c), mul(&a, &d));
+        let d3 = sub(sub(mul(&d2, &d), mul(&mul(&a, &d), &[0.0; 7])), mul(&mul(&b, &b), &e));
+        [a, b, c, d, e, d2, d3]
+    }
+
+    fn decided(e0: f64) -> Result<(Hurwitz, bool), Undecided> {
+        let f = criteria(e0);
+        let w = Workspace::new(256);
+        let enclosed = f.map(|p| p.map(|x| w.decimal(x)));
+        let rounded = crate::hurwitz::analyse(&crate::system::SpeedModel::new(
+            [[[[0.0; 2]; 2]; 3]; 3],
+            [f[0], f[1], f[2], f[3], f[4]],
+        ).unwrap());
+        decide(
+            &&w,
+            Problem {
+                criteria: enclosed,
+                zero_if_unsure: true,
+                max_depth: MAX_DEPTH,
+                frequencies: &f,
+                rounded: &rounded,
+            },
+        )
+    }
+
+    #[test]
+    fn coinciding_crossings_are_undecided_and_named_and_split_ones_are_decided() {
+        let v = (1.0f64 / 3.0).sqrt();
+        match decided(-1.0) {
+            Err(Undecided::Speeds(s)) => {
+                assert!(s.iter().any(|&(lo, hi)| lo <= v && v <= hi && hi - lo < 1e-14), "{s:?}")
+            }
+            other => panic!("{other:?}"),
+        }
+        // E's root moved below by 2^-30: the real crossing first, then the pair.
+        let (h, _) = decided(-1.0 + 2f64.powi(-30)).unwrap();
+        let modes: Vec<&str> = h.crossings.iter().map(|c| c.mode.name()).collect();
+        assert_eq!(modes, ["real", "oscillatory"], "{h:?}");
+        assert!(h.crossings[0].speed < h.crossings[1].speed);
+        assert!((h.crossings[1].speed - v).abs() < 1e-8, "{h:?}");
+    }
+
+    #[test]
+    fn variations_are_counted_only_when_every_sign_agrees() {
+        let p = |v: &[Bounds]| -> Poly<Bounds> { v.iter().copied().collect() };
+        let (pos, neg, unsure) = (Bounds::point(1.0), Bounds::point(-1.0), Bounds { lo: -1.0, hi: 1.0 });
+        assert_eq!(variations(&p(&[pos, neg, pos])), Some(2));
+        // An undecided term between two of one sign could add two.
+        assert_eq!(variations(&p(&[pos, unsure, pos])), None);
+        // Between two of opposite signs it cannot change the count.
+        assert_eq!(variations(&p(&[pos, unsure, neg])), Some(1));
+        assert_eq!(variations(&p(&[Bounds::point(0.0), pos])), Some(0));
+    }
+}

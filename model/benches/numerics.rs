@@ -229,5 +229,32 @@ fn tree_walk(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, generated, intervals, eigen, tree_walk);
+/// `stability`'s analysis of the benchmark bicycle with and without the
+/// certification (`whipple_model::certify`), and the certification alone:
+/// what an ordinary design pays for certified signs.
+fn certified(c: &mut Criterion) {
+    let set = whipple_model::benchmark::Benchmark::published().to_set();
+    let model = set.convert().unwrap().model;
+    let mut group = c.benchmark_group("stability analysis of the benchmark bicycle");
+    group.bench_function("rounded (hurwitz::analyse + eigenvalue cross-check)", |b| {
+        b.iter(|| whipple_model::stability::analyse(black_box(&model)).unwrap())
+    });
+    group.bench_function("certified (certify + the same cross-check)", |b| {
+        b.iter(|| {
+            let certified = set.certify(black_box(&model)).unwrap();
+            whipple_model::stability::analyse_certified(&model, certified.hurwitz).unwrap()
+        })
+    });
+    group.bench_function("certification alone (f64 intervals)", |b| {
+        b.iter(|| set.certify(black_box(&model)).unwrap())
+    });
+    group.finish();
+    let preset = whipple_model::presets::preset("negative-tilt").unwrap().set;
+    let tilt = preset.convert().unwrap().model;
+    c.bench_function("certification needing 256 bits (negative-tilt: e0 zero)", |b| {
+        b.iter(|| preset.certify(black_box(&tilt)).unwrap())
+    });
+}
+
+criterion_group!(benches, generated, intervals, eigen, tree_walk, certified);
 criterion_main!(benches);

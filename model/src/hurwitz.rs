@@ -276,7 +276,11 @@ pub fn sweep(
             } else {
                 Direction::Destabilizing
             };
-            rest -= if direction == Direction::Stabilizing { -1 } else { 1 };
+            rest -= if direction == Direction::Stabilizing {
+                -1
+            } else {
+                1
+            };
             crossings.push(Crossing {
                 speed: b.speed,
                 mode: Mode::Real,
@@ -306,7 +310,12 @@ pub fn sweep(
 /// every speed (`E`, then `D`, ... identically zero), from which of the
 /// seven criteria vanish.
 pub fn zero_structure(zero: [bool; 7]) -> (ArrayVec<&'static str, 7>, usize) {
-    let identically_zero = CRITERIA.iter().zip(zero).filter(|(_, z)| *z).map(|(n, _)| *n).collect();
+    let identically_zero = CRITERIA
+        .iter()
+        .zip(zero)
+        .filter(|(_, z)| *z)
+        .map(|(n, _)| *n)
+        .collect();
     let zero_eigenvalues = zero[..5].iter().rev().take_while(|z| **z).count().min(4);
     (identically_zero, zero_eigenvalues)
 }

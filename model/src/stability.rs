@@ -108,7 +108,11 @@ pub fn analyse_certified(model: &SpeedModel, hurwitz: Hurwitz) -> Result<Analysi
             true => largest <= tolerance,
             false => largest >= -tolerance,
         };
-        cross_check.push(Sample { speed, stable, agrees });
+        cross_check.push(Sample {
+            speed,
+            stable,
+            agrees,
+        });
     }
     Ok(Analysis { hurwitz, cross_check })
 }

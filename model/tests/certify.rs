@@ -19,6 +19,9 @@ use whipple_model::presets::{preset, NAMES};
 use whipple_model::stability::analyse_certified;
 use whipple_model::units::Units;
 
+mod common;
+use common::Rng;
+
 fn reference() -> Value {
     serde_json::from_str(include_str!("data/certify_reference.json")).unwrap()
 }
@@ -48,7 +51,9 @@ fn matches(h: &Hurwitz, design: &Value) -> bool {
     let intervals = design["stable_intervals"].as_array().unwrap();
     h.crossings.len() == crossings.len()
         && h.crossings.iter().zip(crossings).all(|(c, r)| {
-            c.mode.name() == r["mode"] && c.direction.name() == r["direction"] && close(c.speed, number(&r["speed"]))
+            c.mode.name() == r["mode"]
+                && c.direction.name() == r["direction"]
+                && close(c.speed, number(&r["speed"]))
         })
         && h.intervals.len() == intervals.len()
         && h.intervals.iter().zip(intervals).all(|(iv, r)| {
@@ -72,7 +77,10 @@ fn the_certified_structure_near_degenerate_points_is_the_60_digit_one() {
         let conversion = set.convert().unwrap();
         let certified = set.certify(&conversion.model).unwrap();
         let what = format!("{} {}: {:?}", design["case"], design["offset"], certified);
-        assert!(certified.precision.is_some() && certified.conditioning.is_empty(), "{what}");
+        assert!(
+            certified.precision.is_some() && certified.conditioning.is_empty(),
+            "{what}"
+        );
         assert!(matches(&certified.hurwitz, design), "{what}\nreference: {design}");
         // The eigenvalues do not refuse what the certified path decides.
         let analysis = analyse_certified(&conversion.model, certified.hurwitz.clone()).unwrap();
@@ -97,4 +105,52 @@ fn ordinary_designs_are_certified_in_f64_intervals_with_the_rounded_answer() {
     let benchmark = Benchmark::published().to_set();
     let model = benchmark.convert().unwrap().model;
     assert_eq!(benchmark.certify(&model).unwrap().precision, Some(53));
+}
+
+/// Random designs around the benchmark (as `crossings.rs` makes them, the
+/// additions on half of them): ordinary, so the certified answer is the
+/// rounded one, decided in `f64` intervals for most (89%; the rest in 256 bits).
+#[test]
+fn random_designs_are_certified_with_the_rounded_answer() {
+    let mut rng = Rng(0x5eed_cafe);
+    let (mut designs, mut in_doubles) = (0, 0);
+    for i in 0..2000 {
+        let mut set = Benchmark::published().to_set();
+        for v in set.values.values_mut() {
+            *v *= rng.uniform(0.5, 1.5);
+        }
+        for (k, lo, hi) in [
+            ("c", -0.15, 0.2),
+            ("lam", -0.5, 0.9),
+            ("xB", -0.3, 1.4),
+            ("zB", -1.8, -0.2),
+        ] {
+            set.values.insert(k.into(), rng.uniform(lo, hi));
+        }
+        if i % 2 == 1 {
+            for (k, lo, hi) in [
+                ("k_psi", -15.0, 15.0),
+                ("c_psi", -1.0, 4.0),
+                ("H_gf", -3.0, 3.0),
+                ("k_chi", -20.0, 40.0),
+            ] {
+                set.values.insert(k.into(), rng.uniform(lo, hi));
+            }
+        }
+        let Ok(conversion) = set.convert() else { continue };
+        let certified = set.certify(&conversion.model).unwrap();
+        assert!(certified.conditioning.is_empty(), "{:?}", set.values);
+        assert_eq!(
+            certified.hurwitz,
+            hurwitz::analyse(&conversion.model),
+            "{:?}",
+            set.values
+        );
+        designs += 1;
+        in_doubles += usize::from(certified.precision == Some(53));
+    }
+    assert!(
+        designs > 1900 && in_doubles * 100 > designs * 85,
+        "{in_doubles} of {designs}"
+    );
 }

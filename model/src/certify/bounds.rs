@@ -101,7 +101,10 @@ impl Bounds {
         if x.fract() == 0.0 && x.abs() < 2f64.powi(53) {
             Bounds::point(x)
         } else {
-            Bounds { lo: down(x), hi: up(x) }
+            Bounds {
+                lo: down(x),
+                hi: up(x),
+            }
         }
     }
 
@@ -196,6 +199,16 @@ impl Mul for Bounds {
         if self.is_whole() || o.is_whole() {
             return WHOLE;
         }
+        // By a power of two: exact, unless it leaves the normal range.
+        for (x, y) in [(self, o), (o, self)] {
+            if y.lo == y.hi && y.lo > 0.0 && y.lo.to_bits() & ((1u64 << 52) - 1) == 0 {
+                let (lo, hi) = (x.lo * y.lo, x.hi * y.lo);
+                let normal = |v: f64| v == 0.0 || (v.is_finite() && v.abs() >= f64::MIN_POSITIVE);
+                if normal(lo) && normal(hi) {
+                    return Bounds { lo, hi };
+                }
+            }
+        }
         let (a, b) = (self, o);
         // By the signs of the ends: two products instead of four.
         let ends = match (a.lo >= 0.0, a.hi <= 0.0, b.lo >= 0.0, b.hi <= 0.0) {
@@ -207,10 +220,19 @@ impl Mul for Bounds {
         };
         if let Some((p, q, r, s)) = ends {
             let (lo, hi) = (product_toward(p, q, false), product_toward(r, s, true));
-            return if lo.is_nan() || hi.is_nan() { WHOLE } else { Bounds { lo, hi } };
+            return if lo.is_nan() || hi.is_nan() {
+                WHOLE
+            } else {
+                Bounds { lo, hi }
+            };
         }
         let pair = |x: f64, y: f64| (product_toward(x, y, false), product_toward(x, y, true));
-        Bounds::from_pairs([pair(a.lo, b.lo), pair(a.lo, b.hi), pair(a.hi, b.lo), pair(a.hi, b.hi)])
+        Bounds::from_pairs([
+            pair(a.lo, b.lo),
+            pair(a.lo, b.hi),
+            pair(a.hi, b.lo),
+            pair(a.hi, b.hi),
+        ])
     }
 }
 
@@ -230,7 +252,10 @@ impl Div for Bounds {
             (false, _, true) => ((a.hi, b.lo), (a.lo, b.hi)),
             (false, _, _) => ((a.hi, b.hi), (a.lo, b.hi)),
         };
-        let (lo, hi) = (quotient_toward(lo.0, lo.1, false), quotient_toward(hi.0, hi.1, true));
+        let (lo, hi) = (
+            quotient_toward(lo.0, lo.1, false),
+            quotient_toward(hi.0, hi.1, true),
+        );
         if lo.is_nan() || hi.is_nan() {
             return WHOLE;
         }
@@ -306,6 +331,9 @@ mod tests {
         let (s0, c0) = (0.841_470_984_807_896_506_65_f64, 0.540_302_305_868_139_717_40_f64);
         assert!(s.lo <= s0 && s0 <= s.hi && s.hi - s.lo < 1e-15);
         assert!(c.lo <= c0 && c0 <= c.hi && c.hi - c.lo < 1e-15);
-        assert_eq!(Bounds::point(0.0).sin_cos(), (Bounds::point(0.0), Bounds::point(1.0)));
+        assert_eq!(
+            Bounds::point(0.0).sin_cos(),
+            (Bounds::point(0.0), Bounds::point(1.0))
+        );
     }
 }

@@ -60,7 +60,10 @@ impl Dyadic {
         } else {
             self.m >> excess as usize
         };
-        Dyadic { m, e: self.e + excess }
+        Dyadic {
+            m,
+            e: self.e + excess,
+        }
     }
 
     /// Both on the smaller exponent.
@@ -141,23 +144,17 @@ impl Big {
     }
 
     fn neg(&self) -> Big {
-        Big(self.0.as_ref().map(|(lo, hi)| {
-            (
-                Dyadic {
-                    m: -&hi.m,
-                    e: hi.e,
-                },
-                Dyadic {
-                    m: -&lo.m,
-                    e: lo.e,
-                },
-            )
-        }))
+        Big(self
+            .0
+            .as_ref()
+            .map(|(lo, hi)| (Dyadic { m: -&hi.m, e: hi.e }, Dyadic { m: -&lo.m, e: lo.e })))
     }
 
     fn add(&self, o: &Big, bits: u32) -> Big {
         match (&self.0, &o.0) {
-            (Some((a, b)), Some((c, d))) => Big(Some((a.add(c).round(bits, false), b.add(d).round(bits, true)))),
+            (Some((a, b)), Some((c, d))) => {
+                Big(Some((a.add(c).round(bits, false), b.add(d).round(bits, true))))
+            }
             _ => Big(None),
         }
     }
@@ -189,7 +186,14 @@ impl Big {
         if c.m.sign() != d.m.sign() || c.m.is_zero() {
             return Big(None);
         }
-        let q = |up: bool| [a.div(c, bits, up), a.div(d, bits, up), b.div(c, bits, up), b.div(d, bits, up)];
+        let q = |up: bool| {
+            [
+                a.div(c, bits, up),
+                a.div(d, bits, up),
+                b.div(c, bits, up),
+                b.div(d, bits, up),
+            ]
+        };
         Big::hull_of(q(false), q(true))
     }
 
@@ -208,23 +212,14 @@ impl Big {
 
     /// Widened by `r >= 0` each way.
     fn widen(&self, r: &Dyadic, bits: u32) -> Big {
-        let plus = Big(Some((
-            Dyadic {
-                m: -&r.m,
-                e: r.e,
-            },
-            r.clone(),
-        )));
+        let plus = Big(Some((Dyadic { m: -&r.m, e: r.e }, r.clone())));
         self.add(&plus, bits)
     }
 
     /// Half the width, rounded up (0 for a point).
     fn radius(&self, bits: u32) -> Option<Dyadic> {
         let (lo, hi) = self.0.as_ref()?;
-        let w = hi.add(&Dyadic {
-            m: -&lo.m,
-            e: lo.e,
-        });
+        let w = hi.add(&Dyadic { m: -&lo.m, e: lo.e });
         Some(Dyadic { m: w.m, e: w.e - 1 }.round(bits, true))
     }
 }
@@ -259,10 +254,7 @@ fn pi(bits: u32) -> Big {
     let err = ea * 16 + eb * 4;
     let e = -(w as i64);
     Big(Some((
-        Dyadic {
-            m: &value - &err,
-            e,
-        },
+        Dyadic { m: &value - &err, e },
         Dyadic { m: value + err, e },
     )))
 }
@@ -391,7 +383,11 @@ fn taylor(r: &Big, bits: u32) -> (Big, Big) {
             2 => (&mut c, true),
             _ => (&mut s, true),
         };
-        *slot.0 = if slot.1 { slot.0.add(&term.neg(), bits) } else { slot.0.add(&term, bits) };
+        *slot.0 = if slot.1 {
+            slot.0.add(&term.neg(), bits)
+        } else {
+            slot.0.add(&term, bits)
+        };
         n += 1;
         term = term.mul(r, bits).div(&Big::of(f64::from(n)), bits);
         let small = term.0.as_ref().is_none_or(|(lo, hi)| {
@@ -446,7 +442,12 @@ impl<'a> Precise<'a> {
 
     /// `op` on two values; two exact `f64` whose result is not one give
     /// the whole line (a workspace is needed to hold it).
-    fn binary(self, o: Precise<'a>, exact: fn(f64, f64) -> Option<f64>, op: fn(&Big, &Big, u32) -> Big) -> Precise<'a> {
+    fn binary(
+        self,
+        o: Precise<'a>,
+        exact: fn(f64, f64) -> Option<f64>,
+        op: fn(&Big, &Big, u32) -> Big,
+    ) -> Precise<'a> {
         match self.workspace().or(o.workspace()) {
             Some(w) => w.put(op(&self.big(), &o.big(), w.bits)),
             None => {

@@ -98,15 +98,22 @@ impl<N: Enclosure> Reduced<N> {
             }
         }
         let bound = if e.is_finite() { e.ceil() as i32 + 2 } else { 0 };
+        // c_i 2^(bound i - k), k making the largest about one: one exact
+        // scaling by a power of two each.
         let polys = polys.map(|p| {
-            let scaled: Poly<N> = p
+            let top = p
                 .iter()
                 .enumerate()
-                .map(|(i, &c)| c * w.dyadic(1, bound * i as i32))
-                .collect();
-            let top = scaled.iter().map(|c| c.magnitude()).fold(0.0, f64::max);
-            let k = if top > 0.0 && top.is_finite() { -(top.log2().floor() as i32) } else { 0 };
-            scaled.iter().map(|&c| c * w.dyadic(1, k)).collect()
+                .map(|(i, c)| c.magnitude().log2() + (bound * i as i32) as f64)
+                .fold(f64::NEG_INFINITY, f64::max);
+            let k = if top.is_finite() { top.floor() as i32 } else { 0 };
+            p.iter()
+                .enumerate()
+                .map(|(i, &c)| match c.sign() {
+                    Some(0) => c,
+                    _ => c * w.dyadic(1, bound * i as i32 - k),
+                })
+                .collect()
         });
         Reduced { polys, even, bound }
     }
@@ -325,7 +332,10 @@ pub fn decide<W: Numbers>(w: &W, problem: Problem<'_, W::N>) -> Result<(Hurwitz,
             ..hurwitz.clone()
         }
     };
-    let middles: Vec<f64> = decided.iter().map(|b| reduced.value(2 * b.c + 1, b.d + 1)).collect();
+    let middles: Vec<f64> = decided
+        .iter()
+        .map(|b| reduced.value(2 * b.c + 1, b.d + 1))
+        .collect();
     // A rounded speed stands for breakpoint i if the root is certainly
     // within SPEED_TOLERANCE of it.
     let near = |x: f64, i: usize| brackets(w, &reduced, &sequence, decided[i], x);
@@ -472,13 +482,17 @@ fn classify<W: Numbers>(
             }
             let k = changing[0];
             let w2 = match oscillation {
-                Some((index, num, den)) if index == k => {
-                    sign_on(w, r, num, c, d).zip(sign_on(w, r, den, c, d)).map(|(a, b)| a * b)
-                }
+                Some((index, num, den)) if index == k => sign_on(w, r, num, c, d)
+                    .zip(sign_on(w, r, den, c, d))
+                    .map(|(a, b)| a * b),
                 _ => Some(0),
             };
             // a(n-1), the coefficient before the last of a0 s^n + ... + an.
-            let lower = if k == n { sign_on(w, r, n - 1, c, d) } else { Some(0) };
+            let lower = if k == n {
+                sign_on(w, r, n - 1, c, d)
+            } else {
+                Some(0)
+            };
             if let (Some(w2_sign), Some(lower)) = (w2, lower) {
                 return Ok(Decided {
                     k,
@@ -545,7 +559,10 @@ mod tests {
         let d = [0.0, 1.0, 0.0, 4.0, 0.0, 0.0, 0.0];
         let e = [e0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0];
         let d2 = sub(mul(&b, &c), mul(&a, &d));
-        let d3 = sub(sub(mul(&d2, &d), mul(&mul(&a, &d), &[0.0; 7])), mul(&mul(&b, &b), &e));
+        let d3 = sub(
+            sub(mul(&d2, &d), mul(&mul(&a, &d), &[0.0; 7])),
+            mul(&mul(&b, &b), &e),
+        );
         [a, b, c, d, e, d2, d3]
     }
 
@@ -553,10 +570,9 @@ mod tests {
         let f = criteria(e0);
         let w = Workspace::new(256);
         let enclosed = f.map(|p| p.map(|x| w.decimal(x)));
-        let rounded = crate::hurwitz::analyse(&crate::system::SpeedModel::new(
-            [[[[0.0; 2]; 2]; 3]; 3],
-            [f[0], f[1], f[2], f[3], f[4]],
-        ).unwrap());
+        let rounded = crate::hurwitz::analyse(
+            &crate::system::SpeedModel::new([[[[0.0; 2]; 2]; 3]; 3], [f[0], f[1], f[2], f[3], f[4]]).unwrap(),
+        );
         decide(
             &&w,
             Problem {
@@ -574,7 +590,10 @@ mod tests {
         let v = (1.0f64 / 3.0).sqrt();
         match decided(-1.0) {
             Err(Undecided::Speeds(s)) => {
-                assert!(s.iter().any(|&(lo, hi)| lo <= v && v <= hi && hi - lo < 1e-14), "{s:?}")
+                assert!(
+                    s.iter().any(|&(lo, hi)| lo <= v && v <= hi && hi - lo < 1e-14),
+                    "{s:?}"
+                )
             }
             other => panic!("{other:?}"),
         }
@@ -589,7 +608,11 @@ mod tests {
     #[test]
     fn variations_are_counted_only_when_every_sign_agrees() {
         let p = |v: &[Bounds]| -> Poly<Bounds> { v.iter().copied().collect() };
-        let (pos, neg, unsure) = (Bounds::point(1.0), Bounds::point(-1.0), Bounds { lo: -1.0, hi: 1.0 });
+        let (pos, neg, unsure) = (
+            Bounds::point(1.0),
+            Bounds::point(-1.0),
+            Bounds { lo: -1.0, hi: 1.0 },
+        );
         assert_eq!(variations(&p(&[pos, neg, pos])), Some(2));
         // An undecided term between two of one sign could add two.
         assert_eq!(variations(&p(&[pos, unsure, pos])), None);

@@ -70,13 +70,19 @@ fn layout(program: &Program, outs: &[TokenStream]) -> (TokenStream, TokenStream,
         .iter()
         .map(|&m| {
             let powers: Vec<TokenStream> = (0..=MAX_MATRIX_POWER)
-                .map(|k| match program.matrices.iter().position(|b| b.matrix == m && b.power == k) {
-                    Some(i) => {
-                        let e = &outs[4 * i..4 * i + 4];
-                        let (a, b, c, d) = (&e[0], &e[1], &e[2], &e[3]);
-                        quote! { [[#a, #b], [#c, #d]] }
+                .map(|k| {
+                    match program
+                        .matrices
+                        .iter()
+                        .position(|b| b.matrix == m && b.power == k)
+                    {
+                        Some(i) => {
+                            let e = &outs[4 * i..4 * i + 4];
+                            let (a, b, c, d) = (&e[0], &e[1], &e[2], &e[3]);
+                            quote! { [[#a, #b], [#c, #d]] }
+                        }
+                        None => zeros.clone(),
                     }
-                    None => zeros.clone(),
                 })
                 .collect();
             quote! { [#(#powers),*] }

@@ -330,7 +330,13 @@ impl Bicycle {
     fn _stability_si(slf: &Bound<'_, Self>) -> Stability {
         let this = slf.get();
         let factor = this.unit_system().per_metre_per_second();
-        Stability::new(slf.clone().unbind(), this.source.certified().hurwitz, None, factor, "m/s")
+        Stability::new(
+            slf.clone().unbind(),
+            this.source.certified().hurwitz,
+            None,
+            factor,
+            "m/s",
+        )
     }
 
     /// The modes at each speed (the bicycle's `speed_unit`, as the CLI's

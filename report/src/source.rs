@@ -1,9 +1,9 @@
 //! Where a bicycle's parameters come from (a preset, a file, or values
 //! given directly), validated and converted once.
 
+use std::path::Path;
 use whipple_model::certify::Certified;
 use whipple_model::hurwitz;
-use std::path::Path;
 use whipple_model::hurwitz::Interval;
 use whipple_model::params::{Conversion, ParameterError, ParameterSet};
 use whipple_model::plausibility::{self, Warning};

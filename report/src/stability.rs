@@ -5,11 +5,11 @@
 use crate::json;
 use crate::source::Source;
 use serde_json::{json, Value};
+use whipple_model::certify::Certified;
 use whipple_model::finite;
 use whipple_model::hurwitz::{criteria, violated, CRITERIA};
 use whipple_model::number::compact;
 use whipple_model::plausibility::Warning;
-use whipple_model::certify::Certified;
 use whipple_model::stability::{analyse_certified, Analysis};
 use whipple_model::system::{SpeedModel, SystemError, ROUTH_DEGREES};
 use whipple_model::units::Units;
@@ -216,10 +216,11 @@ impl<'a> Stability<'a> {
         let option = if speeds.len() > 1 { "--to" } else { "--from" };
         check_speeds(&model, option, &speeds, factor, units.table_speed())?;
         let certified = source.certified();
-        let analysis = analyse_certified(&model, certified.hurwitz.clone()).map_err(|error| ReportError::System {
-            name: source.name.clone(),
-            error,
-        })?;
+        let analysis =
+            analyse_certified(&model, certified.hurwitz.clone()).map_err(|error| ReportError::System {
+                name: source.name.clone(),
+                error,
+            })?;
         let rows = speeds
             .iter()
             .map(|&s| {

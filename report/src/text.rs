@@ -26,14 +26,23 @@ pub fn intervals(h: &Hurwitz, factor: f64, unit: &str) -> String {
 pub fn certification(c: &Certified, factor: f64, unit: &str) -> String {
     match c.precision {
         Some(53) => "  certified for the parameters as written (f64 interval arithmetic)
-".into(),
-        Some(bits) => format!("  certified for the parameters as written ({bits}-bit interval arithmetic)
-"),
+"
+        .into(),
+        Some(bits) => format!(
+            "  certified for the parameters as written ({bits}-bit interval arithmetic)
+"
+        ),
         None => {
             let ranges: Vec<String> = c
                 .conditioning
                 .iter()
-                .map(|r| format!("{} to {} {unit}", fixed(r.low / factor, 6), fixed(r.high / factor, 6)))
+                .map(|r| {
+                    format!(
+                        "{} to {} {unit}",
+                        fixed(r.low / factor, 6),
+                        fixed(r.high / factor, 6)
+                    )
+                })
                 .collect();
             format!(
                 "  NOT certified: between {} the crossings coincide to about 1e-36 (a degenerate design); \

@@ -328,7 +328,8 @@ mod tests {
     fn sine_and_cosine_enclose_high_precision_values() {
         // sin(1), cos(1) to 20 digits (mpmath 1.3.0, mp.dps = 30).
         let (s, c) = Bounds::around(1.0).sin_cos();
-        let (s0, c0) = (0.841_470_984_807_896_506_65_f64, 0.540_302_305_868_139_717_40_f64);
+        // 0.84147098480789650665, 0.54030230586813971740: the nearest f64.
+        let (s0, c0) = (0.841_470_984_807_896_5_f64, 0.540_302_305_868_139_8_f64);
         assert!(s.lo <= s0 && s0 <= s.hi && s.hi - s.lo < 1e-15);
         assert!(c.lo <= c0 && c0 <= c.hi && c.hi - c.lo < 1e-15);
         assert_eq!(

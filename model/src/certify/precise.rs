@@ -616,7 +616,7 @@ mod tests {
         let one_degree = w.radians_per_degree();
         let (s, c) = one_degree.sin_cos();
         // sin: 0.01745240643728351281941897851631619247225, cos: 0.9998476951563912391570115588139148516927
-        let sd = s - w.decimal(0.017452406437283512);
+        let sd = s - w.decimal(0.017_452_406_437_283_51);
         let cd = c - w.decimal(0.9998476951563913);
         assert!(sd.magnitude() < 3e-18, "{sd:?}");
         assert!(cd.magnitude() < 2e-16, "{cd:?}");

@@ -210,9 +210,12 @@ fn halve<W: Numbers>(w: &W, p: &Poly<W::N>) -> Poly<W::N> {
         .collect()
 }
 
-/// Isolating intervals `(c / 2^d, (c + 1) / 2^d)` of the roots of `q` in
-/// `(0, 1)`, and the intervals that could not be resolved.
-fn isolate<W: Numbers>(w: &W, q: Poly<W::N>, max_depth: u32) -> (Vec<(u128, u32)>, Vec<(u128, u32)>) {
+/// An interval `(c / 2^d, (c + 1) / 2^d)` of `y`, as `(c, d)`.
+type Dyadics = Vec<(u128, u32)>;
+
+/// Isolating intervals of the roots of `q` in `(0, 1)`, and the intervals
+/// that could not be resolved.
+fn isolate<W: Numbers>(w: &W, q: Poly<W::N>, max_depth: u32) -> (Dyadics, Dyadics) {
     let (mut found, mut open) = (Vec::new(), Vec::new());
     let mut stack = vec![(q, 0u128, 0u32)];
     while let Some((p, c, d)) = stack.pop() {

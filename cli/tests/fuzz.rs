@@ -324,7 +324,10 @@ fn options(rng: &mut Rng, dir: &Path, index: usize, file: &str) -> Vec<String> {
 fn finite_json(v: &serde_json::Value, key: &str) -> bool {
     use serde_json::Value;
     match v {
-        Value::Null => matches!(key, "weave_speed" | "capsize_speed" | "interval_end" | "at"),
+        Value::Null => matches!(
+            key,
+            "weave_speed" | "capsize_speed" | "interval_end" | "at" | "certified_precision"
+        ),
         Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
         Value::Array(items) if key == "stable_intervals" => items.iter().all(|iv| match iv {
             Value::Array(ends) => {

@@ -30,7 +30,8 @@ type Poly<N> = ArrayVec<N, 16>;
 /// What could not be decided.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Undecided {
-    /// A coefficient's enclosure holds zero and other numbers.
+    /// A coefficient's enclosure holds zero and other numbers, or a speed
+    /// is not certain to [`SPEED_TOLERANCE`]: more precision may decide.
     Coefficient,
     /// Speed intervals (base units) in which the roots could not be told
     /// apart or a sign at one could not be decided.
@@ -321,8 +322,16 @@ pub fn decide<W: Numbers>(w: &W, problem: Problem<'_, W::N>) -> Result<(Hurwitz,
                     speed,
                     changes,
                     w2_sign: b.w2_sign,
+                    // w^2 in f64 for the frequency (0 where rounding
+                    // leaves it without the sign the enclosures certify).
                     w2: oscillation.map_or(0.0, |(_, num, den)| {
-                        eval(&problem.frequencies[num], speed) / eval(&problem.frequencies[den], speed)
+                        let w2 =
+                            eval(&problem.frequencies[num], speed) / eval(&problem.frequencies[den], speed);
+                        if w2.is_finite() && w2 > 0.0 {
+                            w2
+                        } else {
+                            0.0
+                        }
                     }),
                     lower: b.lower,
                 }

@@ -339,6 +339,7 @@ fn finite_json(v: &serde_json::Value, key: &str) -> bool {
                 | "p95"
                 | "reason"
                 | "error"
+                | "certified_precision"
         ),
         Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
         Value::Array(items) if key == "stable_intervals" => items.iter().all(|iv| match iv {

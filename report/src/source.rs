@@ -2,6 +2,8 @@
 //! given directly), validated and converted once.
 
 use std::path::Path;
+use whipple_model::certify::Certified;
+use whipple_model::hurwitz;
 use whipple_model::hurwitz::Interval;
 use whipple_model::params::{Conversion, ParameterError, ParameterSet};
 use whipple_model::plausibility::{self, Warning};
@@ -98,6 +100,16 @@ impl Source {
             set,
             conversion,
         })
+    }
+
+    /// The stable speeds and crossings certified for the values as written
+    /// ([`whipple_model::certify`]): the one answer every report gives.
+    pub fn certified(&self) -> Certified {
+        let model = &self.conversion.model;
+        // The set converted once already, so it converts again.
+        self.set
+            .certify(model)
+            .unwrap_or_else(|_| Certified::uncertified(hurwitz::analyse(model)))
     }
 
     /// The parameters' warnings and one for stable speeds faster than sound.

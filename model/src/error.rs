@@ -1,6 +1,7 @@
 //! What can be wrong with a parameter set, and where in its file.
 
 use crate::number::compact;
+use crate::units::Units;
 use std::fmt;
 
 /// A line and column in a file, both counted from 1 (columns in characters).
@@ -139,6 +140,25 @@ pub enum ParameterError {
         /// The failed condition.
         detail: String,
     },
+    /// An angle beyond half a turn either way (180 degrees, pi radians).
+    #[error("{}", angle_message(.field, *.value, *.units))]
+    Angle {
+        /// The field.
+        field: String,
+        /// The value.
+        value: f64,
+        /// The units of the set.
+        units: Units,
+    },
+    /// A form that needs `units` does not say which.
+    #[error(
+        "field units: missing; the {form} form needs units = \"thesis\" (lbm, in, degrees) or units = \"si\" \
+         (kg, m, radians)"
+    )]
+    NoUnits {
+        /// The form.
+        form: &'static str,
+    },
     /// `units` or `form` has an unknown value.
     #[error("field {field}: {found} is not one of {allowed}")]
     BadChoice {
@@ -209,6 +229,27 @@ fn plural(v: &[String]) -> &'static str {
     }
 }
 
+/// Why an angle is refused, and the same direction within half a turn.
+fn angle_message(field: &str, value: f64, units: Units) -> String {
+    let (half, unit) = (units.half_turn(), units.angle());
+    let turn = 2.0 * half;
+    // Rounded for the message: 359.6 - 360 is -0.39999999999997726.
+    let same = value - turn * ((value + half) / turn).floor();
+    let same = (same * 1e9).round() / 1e9;
+    let mut out = format!(
+        "field {field}: {} {unit} is beyond half a turn; angles are given from -{} to {} {unit} \
+         (the same direction: {})",
+        compact(value),
+        compact(half),
+        compact(half),
+        compact(same)
+    );
+    if units == Units::Si && value.abs() <= 360.0 {
+        out += "; an angle in degrees? SI files take radians";
+    }
+    out
+}
+
 fn overflow_message(coefficient: &str, value: f64, causes: &[(String, f64)]) -> String {
     let at = format!(
         "the equations' coefficients overflow ({coefficient} = {})",
@@ -239,11 +280,13 @@ impl ParameterError {
             | E::OutOfRange { field, .. }
             | E::BadUncertainty { field, .. }
             | E::NotFinite { field, .. }
+            | E::Angle { field, .. }
             | E::Negative { field, .. }
             | E::NotPositive { field, .. }
             | E::NotSemidefinite { field, .. }
             | E::Duplicate { field, .. } => Some(field),
             E::BadChoice { field, .. } => Some(field),
+            E::NoUnits { .. } => Some("units"),
             E::Overflow { causes, .. } => causes.first().map(|c| c.0.as_str()),
             E::InFile { error, .. } => error.field(),
             E::Missing { .. }

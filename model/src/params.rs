@@ -376,14 +376,7 @@ impl ParameterSet {
             };
             Ok(Conversion {
                 model: set.finite_model(&design)?,
-                warnings: plausibility::parameters(
-                    plausibility::Input {
-                        form: set.form,
-                        units: set.units,
-                        values: &set.values,
-                    },
-                    &parameters,
-                ),
+                warnings: plausibility::parameters(&set.form_values(), &parameters),
                 design,
                 notes,
             })
@@ -481,7 +474,7 @@ impl ParameterSet {
 
 /// The keys that are not parameters, taken out of `fields`: units, form and
 /// `ignore_unsupported`. The benchmark form is SI, so a file of it need not
-/// say so; other forms default to the thesis's units.
+/// say so; the other forms must say which units they are in.
 fn meta(fields: &mut BTreeMap<String, Value>) -> Result<(Units, Form, bool), ParameterError> {
     let units = choice(fields.remove("units"), "units", "thesis, si", Units::from_name)?;
     let form = choice(
@@ -491,10 +484,12 @@ fn meta(fields: &mut BTreeMap<String, Value>) -> Result<(Units, Form, bool), Par
         Form::from_name,
     )?
     .unwrap_or(Form::AppendixB);
-    let default_units = if form == Form::Benchmark {
-        Units::Si
-    } else {
-        Units::Thesis
+    // A default would read metres and radians as inches and degrees
+    // without a word: only the benchmark form, SI by definition, has one.
+    let units = match (units, form) {
+        (Some(u), _) => u,
+        (None, Form::Benchmark) => Units::Si,
+        (None, _) => return Err(ParameterError::NoUnits { form: form.name() }),
     };
     let ignore = match fields.remove("ignore_unsupported") {
         None => false,
@@ -510,7 +505,7 @@ fn meta(fields: &mut BTreeMap<String, Value>) -> Result<(Units, Form, bool), Par
     for m in META {
         fields.remove(*m);
     }
-    Ok((units.unwrap_or(default_units), form, ignore))
+    Ok((units, form, ignore))
 }
 
 /// The standard deviations of a document: its entries' `+/-` and the

@@ -5,13 +5,19 @@
 //! faster than sound. The numbers are still computed; each warning names
 //! the parameter and the plausible range, so that a typo does not pass as a
 //! result.
+//!
+//! The checks run in two steps: [`issues`] finds what is implausible as
+//! small `Copy` values (no allocation: a map checks every design), and
+//! [`Issue::warning`] words one for people.
 
 use crate::form::Form;
 use crate::generated::Parameters;
 use crate::number::compact;
 use crate::units::Units;
-use std::collections::BTreeMap;
+use crate::values::{Field, FormValues};
+use arrayvec::ArrayVec;
 use std::f64::consts::FRAC_PI_2;
+use std::sync::OnceLock;
 
 /// The speed of sound in air at 20 °C, m/s.
 pub const SPEED_OF_SOUND: f64 = 343.0;
@@ -45,46 +51,301 @@ impl std::fmt::Display for Warning {
     }
 }
 
-/// The field names that play each role in a form.
-struct Roles {
-    tilt: &'static str,
-    trail: &'static str,
-    wheelbase: &'static str,
-    /// Each part's mass and inertias.
-    parts: &'static [(&'static str, &'static [&'static str])],
+/// What kind of thing is implausible about a design.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Kind {
+    /// The steering axis at or past horizontal.
+    PastHorizontal,
+    /// The trail as long as the wheelbase or longer.
+    LongTrail,
+    /// A mass centre below the ground.
+    BelowGround,
+    /// A part with inertia but no mass.
+    InertiaWithoutMass,
+    /// Stable only faster than sound.
+    FasterThanSound,
 }
 
-fn roles(form: Form) -> Roles {
+impl Kind {
+    /// Every kind, in the order of [`Kinds`]' bits.
+    pub const ALL: [Kind; 5] = [
+        Kind::PastHorizontal,
+        Kind::LongTrail,
+        Kind::BelowGround,
+        Kind::InertiaWithoutMass,
+        Kind::FasterThanSound,
+    ];
+
+    /// Its name in machine-readable output.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::PastHorizontal => "past-horizontal",
+            Kind::LongTrail => "long-trail",
+            Kind::BelowGround => "below-ground",
+            Kind::InertiaWithoutMass => "inertia-without-mass",
+            Kind::FasterThanSound => "faster-than-sound",
+        }
+    }
+
+    fn bit(self) -> u8 {
+        1 << Kind::ALL
+            .iter()
+            .position(|k| *k == self)
+            .expect("every kind is in ALL")
+    }
+}
+
+/// A set of [`Kind`]s: what is implausible about one design of a map, in a byte.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Kinds(u8);
+
+impl Kinds {
+    /// Whether nothing is implausible.
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    /// Whether `kind` is in the set.
+    pub fn contains(self, kind: Kind) -> bool {
+        self.0 & kind.bit() != 0
+    }
+
+    /// The set with `kind` added.
+    pub fn with(self, kind: Kind) -> Kinds {
+        Kinds(self.0 | kind.bit())
+    }
+
+    /// The kinds in the set, in [`Kind::ALL`]'s order.
+    pub fn iter(self) -> impl Iterator<Item = Kind> {
+        Kind::ALL.into_iter().filter(move |k| self.contains(*k))
+    }
+}
+
+impl FromIterator<Kind> for Kinds {
+    fn from_iter<I: IntoIterator<Item = Kind>>(kinds: I) -> Kinds {
+        kinds.into_iter().fold(Kinds::default(), Kinds::with)
+    }
+}
+
+/// One implausible thing about a design, found without allocating; the
+/// values are in the set's units (speeds in its table unit).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Issue {
+    /// The steering axis at or past horizontal.
+    PastHorizontal {
+        /// The tilt's field and value.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// The units of the set.
+        units: Units,
+    },
+    /// The trail as long as the wheelbase or longer.
+    LongTrail {
+        /// The trail's field.
+        field: &'static str,
+        /// The trail.
+        value: f64,
+        /// The wheelbase's field.
+        wheelbase_field: &'static str,
+        /// The wheelbase.
+        wheelbase: f64,
+        /// The units of the set.
+        units: Units,
+    },
+    /// A mass centre below the ground.
+    BelowGround {
+        /// The field that sets the height.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// How far below, in the set's length unit.
+        depth: f64,
+        /// The condition of a plausible height.
+        plausible: &'static str,
+        /// The units of the set.
+        units: Units,
+    },
+    /// A part with inertia but no mass.
+    InertiaWithoutMass {
+        /// The mass's field (its value is zero).
+        field: &'static str,
+        /// An inertia of the part that is not zero.
+        inertia: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// Stable only faster than sound.
+    FasterThanSound {
+        /// The lowest stable speed, table units.
+        value: f64,
+        /// The units of the set.
+        units: Units,
+    },
+}
+
+/// What [`issues`] can find of one design: at most one issue of each part
+/// of it.
+pub type Issues = ArrayVec<Issue, 8>;
+
+impl Issue {
+    /// Its kind.
+    pub fn kind(&self) -> Kind {
+        match self {
+            Issue::PastHorizontal { .. } => Kind::PastHorizontal,
+            Issue::LongTrail { .. } => Kind::LongTrail,
+            Issue::BelowGround { .. } => Kind::BelowGround,
+            Issue::InertiaWithoutMass { .. } => Kind::InertiaWithoutMass,
+            Issue::FasterThanSound { .. } => Kind::FasterThanSound,
+        }
+    }
+
+    /// The warning in words.
+    pub fn warning(&self) -> Warning {
+        let warning = |subject: &str, value: f64, plausible: String, message: String| Warning {
+            subject: subject.to_owned(),
+            value,
+            plausible,
+            message,
+        };
+        match *self {
+            Issue::PastHorizontal { field, value, units } => {
+                let limit = units.half_turn() / 2.0;
+                let mut message = format!(
+                    "the steering axis is at or past horizontal ({:.1} degrees from the vertical)",
+                    (value * units.angle_factor()).to_degrees()
+                );
+                if units == Units::Si {
+                    message += "; an angle in degrees? SI files take radians";
+                }
+                let plausible = format!("-{limit:.4} < {field} < {limit:.4} {}", units.angle());
+                warning(field, value, plausible, message)
+            }
+            Issue::LongTrail {
+                field,
+                value,
+                wheelbase_field,
+                wheelbase,
+                units,
+            } => warning(
+                field,
+                value,
+                format!("|{field}| < {wheelbase_field} = {}", compact(wheelbase)),
+                format!(
+                    "the trail is as long as the wheelbase or longer ({} {})",
+                    compact(value),
+                    length_unit(units)
+                ),
+            ),
+            Issue::BelowGround {
+                field,
+                value,
+                depth,
+                plausible,
+                units,
+            } => warning(
+                field,
+                value,
+                format!("{plausible} (z is down in the benchmark form, heights are up otherwise)"),
+                format!(
+                    "a mass centre {} {} below the ground",
+                    compact(depth),
+                    length_unit(units)
+                ),
+            ),
+            Issue::InertiaWithoutMass {
+                field,
+                inertia,
+                value,
+            } => warning(
+                field,
+                0.0,
+                format!("{field} > 0 when {inertia} is not zero"),
+                format!("a body with inertia ({inertia} = {}) but no mass", compact(value)),
+            ),
+            Issue::FasterThanSound { value, units } => warning(
+                "stable speeds",
+                value,
+                format!(
+                    "below the speed of sound, {:.0} {}",
+                    sound(units) / units.table_speed_factor(),
+                    units.table_speed()
+                ),
+                "the bicycle is stable only faster than sound, where a model without air means nothing"
+                    .into(),
+            ),
+        }
+    }
+}
+
+/// The fields that play each role in a form, found once per form.
+struct Roles {
+    tilt: Field,
+    trail: Field,
+    wheelbase: Field,
+    /// Each part's mass and inertias.
+    parts: ArrayVec<(Field, ArrayVec<Field, 4>), 4>,
+    /// The fields that set the two mass centres' heights (the benchmark's
+    /// `z`, down), with the condition of a plausible height.
+    heights: [(Field, &'static str); 2],
+}
+
+fn roles(form: Form) -> &'static Roles {
+    static ROLES: OnceLock<[Roles; 3]> = OnceLock::new();
+    let all = ROLES.get_or_init(|| [Form::AppendixB, Form::Tensor, Form::Benchmark].map(resolve));
     match form {
-        Form::AppendixB => Roles {
-            tilt: "lambda",
-            trail: "c_f",
-            wheelbase: "c_w",
-            parts: &[
+        Form::AppendixB => &all[0],
+        Form::Tensor => &all[1],
+        Form::Benchmark => &all[2],
+    }
+}
+
+/// The roles of `form`'s fields by name.
+fn resolve(form: Form) -> Roles {
+    let field = |name: &str| form.field(name).expect("a role names a field of its form");
+    let (names, parts): ([&str; 3], &[(&str, &[&str])]) = match form {
+        Form::AppendixB => (
+            ["lambda", "c_f", "c_w"],
+            &[
                 ("m_r", &["R_yp", "R_zp", "Cr_over_ar"]),
                 ("m_f", &["F_yp", "F_zp", "Cf_over_af"]),
             ],
-        },
-        Form::Tensor => Roles {
-            tilt: "lambda",
-            trail: "c_f",
-            wheelbase: "c_w",
-            parts: &[
+        ),
+        Form::Tensor => (
+            ["lambda", "c_f", "c_w"],
+            &[
                 ("m_r", &["R_yy", "R_yz", "R_zz", "C_r"]),
                 ("m_f", &["F_yy", "F_yz", "F_zz", "C_f"]),
             ],
-        },
-        Form::Benchmark => Roles {
-            tilt: "lam",
-            trail: "c",
-            wheelbase: "w",
-            parts: &[
+        ),
+        Form::Benchmark => (
+            ["lam", "c", "w"],
+            &[
                 ("mR", &["IRxx", "IRyy"]),
                 ("mB", &["IBxx", "IByy", "IBzz", "IBxz"]),
                 ("mH", &["IHxx", "IHyy", "IHzz", "IHxz"]),
                 ("mF", &["IFxx", "IFyy"]),
             ],
-        },
+        ),
+    };
+    let heights = match form {
+        Form::Benchmark => [(field("zB"), "zB < 0"), (field("zH"), "zH < 0")],
+        Form::Tensor => [(field("h_r"), "h_r > 0"), (field("h_f"), "h_f > 0")],
+        // The front height is derived: (c_f + d) sin(lambda) + u cos(lambda).
+        Form::AppendixB => [
+            (field("h_r"), "h_r > 0"),
+            (field("u"), "(c_f + d) sin(lambda) + u cos(lambda) > 0"),
+        ],
+    };
+    Roles {
+        tilt: field(names[0]),
+        trail: field(names[1]),
+        wheelbase: field(names[2]),
+        parts: parts
+            .iter()
+            .map(|(mass, inertias)| (field(mass), inertias.iter().map(|i| field(i)).collect()))
+            .collect(),
+        heights,
     }
 }
 
@@ -95,103 +356,67 @@ fn length_unit(units: Units) -> &'static str {
     }
 }
 
-/// A validated parameter set: its form, units and values.
-#[derive(Clone, Copy)]
-pub struct Input<'a> {
-    /// The form.
-    pub form: Form,
-    /// The units of the values.
-    pub units: Units,
-    /// The values by field name.
-    pub values: &'a BTreeMap<String, f64>,
-}
-
-impl Input<'_> {
-    fn value(&self, k: &str) -> f64 {
-        self.values.get(k).copied().unwrap_or(0.0)
-    }
-}
-
-/// The warnings for a validated parameter set and its Hand parameters.
-pub fn parameters(set: Input, p: &Parameters) -> Vec<Warning> {
-    let r = roles(set.form);
-    let value = |k: &str| set.value(k);
-    let warn = |subject: &str, plausible: String, message: String| Warning {
-        subject: subject.to_owned(),
-        value: value(subject),
-        plausible,
-        message,
-    };
-    let mut out = Vec::new();
+/// What is implausible about the design of `values` (validated) whose
+/// Hand parameters are `p`, without allocating.
+pub fn issues(values: &FormValues, p: &Parameters) -> Issues {
+    let (form, units) = (values.form(), values.units());
+    let r = roles(form);
+    let mut out = Issues::new();
     if p.lambda.abs() >= FRAC_PI_2 {
-        let (limit, unit) = match set.units {
-            Units::Thesis => (90.0, "degrees"),
-            Units::Si => (FRAC_PI_2, "radians"),
-        };
-        let degrees = p.lambda.to_degrees();
-        let mut message = "the steering axis is at or past horizontal".to_owned();
-        if degrees.is_finite() {
-            message += &format!(" ({degrees:.1} degrees from the vertical)");
-        }
-        if set.units == Units::Si && value(r.tilt).abs() <= 360.0 {
-            message += "; an angle in degrees? SI files take radians";
-        }
-        out.push(warn(
-            r.tilt,
-            format!("-{limit:.4} < {} < {limit:.4} {unit}", r.tilt),
-            message,
-        ));
+        out.push(Issue::PastHorizontal {
+            field: r.tilt.name(),
+            value: values.get(r.tilt),
+            units,
+        });
     }
-    let (trail, wheelbase) = (value(r.trail), value(r.wheelbase));
+    let (trail, wheelbase) = (values.get(r.trail), values.get(r.wheelbase));
     if trail.abs() >= wheelbase {
-        out.push(warn(
-            r.trail,
-            format!("|{}| < {} = {}", r.trail, r.wheelbase, compact(wheelbase)),
-            format!(
-                "the trail is as long as the wheelbase or longer ({} {})",
-                compact(trail),
-                length_unit(set.units)
-            ),
-        ));
+        out.push(Issue::LongTrail {
+            field: r.trail.name(),
+            value: trail,
+            wheelbase_field: r.wheelbase.name(),
+            wheelbase,
+            units,
+        });
     }
-    out.extend(below_ground(set, p));
-    for (mass, inertias) in r.parts {
-        if let Some(i) = inertias.iter().find(|i| value(i) != 0.0) {
-            if value(mass) == 0.0 {
-                out.push(warn(
-                    mass,
-                    format!("{mass} > 0 when {i} is not zero"),
-                    format!("a body with inertia ({i} = {}) but no mass", compact(value(i))),
-                ));
+    for ((field, plausible), height) in r.heights.into_iter().zip(heights(values, p)) {
+        if height < 0.0 {
+            out.push(Issue::BelowGround {
+                field: field.name(),
+                value: values.get(field),
+                depth: -height,
+                plausible,
+                units,
+            });
+        }
+    }
+    for (mass, inertias) in &r.parts {
+        if let Some(i) = inertias.iter().find(|i| values.get(**i) != 0.0) {
+            if values.get(*mass) == 0.0 {
+                out.push(Issue::InertiaWithoutMass {
+                    field: mass.name(),
+                    inertia: i.name(),
+                    value: values.get(*i),
+                });
             }
         }
     }
     out
 }
 
-/// Mass centres below the ground (Hand's heights are up, the benchmark's z is down).
-fn below_ground(set: Input, p: &Parameters) -> Vec<Warning> {
-    let unit = length_unit(set.units);
-    let value = |k: &str| set.value(k);
-    let heights: Vec<(&str, f64, &str)> = match set.form {
-        Form::Benchmark => vec![("zB", -value("zB"), "zB < 0"), ("zH", -value("zH"), "zH < 0")],
-        Form::Tensor => vec![("h_r", p.h_r, "h_r > 0"), ("h_f", p.h_f, "h_f > 0")],
-        // The front height is derived: (c_f + d) sin(lambda) + u cos(lambda).
-        Form::AppendixB => vec![
-            ("h_r", p.h_r, "h_r > 0"),
-            ("u", p.h_f, "(c_f + d) sin(lambda) + u cos(lambda) > 0"),
-        ],
-    };
-    heights
-        .into_iter()
-        .filter(|(_, h, _)| *h < 0.0)
-        .map(|(field, h, plausible)| Warning {
-            subject: field.to_owned(),
-            value: value(field),
-            plausible: format!("{plausible} (z is down in the benchmark form, heights are up otherwise)"),
-            message: format!("a mass centre {} {unit} below the ground", compact(-h)),
-        })
-        .collect()
+/// The mass centres' heights, up (Hand's heights are up, the benchmark's z
+/// is down).
+fn heights(values: &FormValues, p: &Parameters) -> [f64; 2] {
+    let r = roles(values.form());
+    match values.form() {
+        Form::Benchmark => r.heights.map(|(f, _)| -values.get(f)),
+        _ => [p.h_r, p.h_f],
+    }
+}
+
+/// The warnings for a validated set's values and its Hand parameters.
+pub fn parameters(values: &FormValues, p: &Parameters) -> Vec<Warning> {
+    issues(values, p).iter().map(Issue::warning).collect()
 }
 
 /// The speed of sound in `units`' base speed unit.
@@ -202,16 +427,16 @@ fn sound(units: Units) -> f64 {
     }
 }
 
-/// A warning when the lowest stable speed `low` (base units) is faster than
-/// sound: a model without air or flexible bodies says nothing about it.
-pub fn lowest_stable_speed(low: f64, units: Units) -> Option<Warning> {
-    let factor = units.table_speed_factor();
-    let limit = sound(units) / factor;
-    (low >= sound(units)).then(|| Warning {
-        subject: "stable speeds".into(),
-        value: low / factor,
-        plausible: format!("below the speed of sound, {limit:.0} {}", units.table_speed()),
-        message: "the bicycle is stable only faster than sound, where a model without air means nothing"
-            .into(),
+/// The issue when the lowest stable speed `low` (base units) is faster
+/// than sound: a model without air or flexible bodies says nothing about it.
+pub fn faster_than_sound(low: f64, units: Units) -> Option<Issue> {
+    (low >= sound(units)).then(|| Issue::FasterThanSound {
+        value: low / units.table_speed_factor(),
+        units,
     })
+}
+
+/// [`faster_than_sound`] in words.
+pub fn lowest_stable_speed(low: f64, units: Units) -> Option<Warning> {
+    faster_than_sound(low, units).map(|i| i.warning())
 }

@@ -66,6 +66,23 @@ impl Units {
         }
     }
 
+    /// Half a turn in the angle unit: 180 degrees, or pi radians (the
+    /// largest magnitude an angle may have).
+    pub fn half_turn(self) -> f64 {
+        match self {
+            Units::Thesis => 180.0,
+            Units::Si => std::f64::consts::PI,
+        }
+    }
+
+    /// The angle unit's name.
+    pub fn angle(self) -> &'static str {
+        match self {
+            Units::Thesis => "degrees",
+            Units::Si => "radians",
+        }
+    }
+
     /// The base speed unit (`in/s`, `m/s`), in which polynomial coefficients are given.
     pub fn base_speed(self) -> &'static str {
         match self {

@@ -68,12 +68,17 @@ enum Rule {
     /// `[xx, xz, zz]` of a part's tensor positive semidefinite (its
     /// diagonal is checked non-negative before).
     Semidefinite(&'static str, [&'static str; 3]),
+    /// Each field an angle from -180 to 180 degrees (-pi to pi radians):
+    /// one direction has one value, so that a warning about it (past
+    /// horizontal) and a range over it mean what they say.
+    Angle(&'static [&'static str]),
 }
 
 const GRAVITY: Rule = Rule::Positive("g", "gravitational acceleration");
 
 const APPENDIX_B_RULES: &[Rule] = &[
     GRAVITY,
+    Rule::Angle(&["alpha_r", "lambda", "alpha_f"]),
     Rule::NonNegative(&["m_r", "m_f"], "a mass"),
     Rule::NonNegative(&["R_yp", "R_zp", "F_yp", "F_zp"], "a principal inertia"),
     Rule::NonNegative(&["Cr_over_ar", "Cf_over_af"], "a wheel inertia over radius"),
@@ -84,6 +89,7 @@ const APPENDIX_B_RULES: &[Rule] = &[
 
 const TENSOR_RULES: &[Rule] = &[
     GRAVITY,
+    Rule::Angle(&["lambda"]),
     Rule::NonNegative(&["m_r", "m_f"], "a mass"),
     Rule::NonNegative(&["R_yy", "R_zz", "F_yy", "F_zz", "C_r", "C_f"], "an inertia"),
     Rule::Positive("c_w", "the wheelbase"),
@@ -99,6 +105,7 @@ const TENSOR_RULES: &[Rule] = &[
 /// combined bodies, in the arithmetic.
 const BENCHMARK_RULES: &[Rule] = &[
     GRAVITY,
+    Rule::Angle(&["lam"]),
     Rule::NonNegative(&["mR", "mB", "mH", "mF"], "a mass"),
     Rule::NonNegative(
         &[
@@ -148,6 +155,15 @@ pub enum Violation {
         /// `xx zz - xz^2`.
         det: f64,
     },
+    /// An angle beyond half a turn either way.
+    Angle {
+        /// The field.
+        field: &'static str,
+        /// The value.
+        value: f64,
+        /// The units it is in.
+        units: Units,
+    },
 }
 
 impl From<Violation> for ParameterError {
@@ -176,6 +192,11 @@ impl From<Violation> for ParameterError {
                     compact(det)
                 ),
             },
+            Violation::Angle { field, value, units } => ParameterError::Angle {
+                field: field.into(),
+                value,
+                units,
+            },
         }
     }
 }
@@ -193,9 +214,10 @@ enum Check {
     Positive(Field, &'static str),
     NotAllZero(&'static str, [Option<Field>; 4]),
     Semidefinite(&'static str, [Field; 3]),
+    Angle(Field),
 }
 
-/// Most checks a form has (the benchmark's 19).
+/// Most checks a form has (the benchmark's 21).
 const MAX_CHECKS: usize = 24;
 
 type Checks = ArrayVec<Check, MAX_CHECKS>;
@@ -222,6 +244,7 @@ fn checks(form: Form) -> Checks {
                 out.push(Check::NotAllZero(part, fields))
             }
             Rule::Semidefinite(part, names) => out.push(Check::Semidefinite(part, names.map(field))),
+            Rule::Angle(names) => out.extend(names.iter().map(|n| Check::Angle(field(n)))),
         }
     }
     out
@@ -266,6 +289,11 @@ impl FormValues {
         self.form
     }
 
+    /// The units.
+    pub fn units(&self) -> Units {
+        self.units
+    }
+
     /// The additions: the optional fields after `g`.
     pub fn augmentation(&self) -> Augmentation {
         let at = self.form.required().len() + 1;
@@ -296,6 +324,13 @@ impl FormValues {
                         field: f.name,
                         what,
                         value: self.get(f),
+                    })
+                }
+                Check::Angle(f) if self.get(f).abs() > self.units.half_turn() => {
+                    return Err(Violation::Angle {
+                        field: f.name,
+                        value: self.get(f),
+                        units: self.units,
                     })
                 }
                 Check::NotAllZero(part, fields) if fields.iter().flatten().all(|f| self.get(*f) == 0.0) => {

@@ -39,6 +39,45 @@ fn toml_reproduces_the_preset() {
     assert_eq!(from_file, preset);
 }
 
+/// A default of the thesis's units read metres and radians as inches and
+/// degrees (c_w = 1.02, lambda = 0.314) without a word: the forms other than
+/// the benchmark's must say which units they are in.
+#[test]
+fn appendix_b_and_tensor_files_must_state_their_units() {
+    let expected = |form: &str| {
+        format!(
+            "test.toml: field units: missing; the {form} form needs units = \"thesis\" (lbm, in, degrees) \
+             or units = \"si\" (kg, m, radians)"
+        )
+    };
+    let without = SCHWINN_TOML.replace("units = \"thesis\"\n", "");
+    assert_eq!(error(&without), expected("appendix-b"));
+    let no_form = without.replace("form = \"appendix-b\"\n", "");
+    assert_eq!(error(&no_form), expected("appendix-b"));
+    let p = preset("trail").unwrap().set.to_hand().unwrap();
+    let tensor = format!(
+        "{{\"form\": \"tensor\", {}}}",
+        ParameterSet::from_hand(&p, Units::Thesis)
+            .values
+            .iter()
+            .map(|(k, v)| format!("\"{k}\": {v:?}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let e = ParameterSet::from_json(&tensor, "test.toml")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(e, expected("tensor"));
+    // The benchmark form is SI by definition.
+    let bench = benchmark_lines("");
+    assert!(
+        ParameterSet::from_toml(&format!("form = \"benchmark\"\n{bench}"), "b.toml")
+            .unwrap()
+            .to_hand()
+            .is_ok()
+    );
+}
+
 #[test]
 fn json_tensor_form_round_trips_a_preset() {
     let p = preset("trail").unwrap().set.to_hand().unwrap();

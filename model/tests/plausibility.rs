@@ -31,10 +31,11 @@ fn implausible_inputs_are_computed_with_a_warning_naming_the_parameter() {
     let bench = || Benchmark::published().to_set();
     let schwinn = || preset("schwinn-varsity").unwrap().set;
     let cases: Vec<(ParameterSet, &[&str])> = vec![
-        // 90 typed in degrees into an SI file, and a horizontal axis in degrees.
-        (with(bench(), &[("lam", 90.0)]), &["lam"]),
+        // 2 typed in degrees into an SI file, and a horizontal axis in degrees.
+        (with(bench(), &[("lam", 2.0)]), &["lam"]),
         (with(schwinn(), &[("lambda", 90.0)]), &["lambda"]),
         (with(schwinn(), &[("lambda", -120.0)]), &["lambda", "u"]),
+        (with(schwinn(), &[("lambda", 180.0)]), &["lambda", "u"]),
         // Trail longer than the wheelbase.
         (with(bench(), &[("c", 1.5)]), &["c"]),
         (with(schwinn(), &[("c_f", -50.0)]), &["c_f"]),
@@ -49,13 +50,43 @@ fn implausible_inputs_are_computed_with_a_warning_naming_the_parameter() {
     for (set, subjects) in cases {
         assert_eq!(warned(&set), *subjects, "{:?}", set.values);
     }
-    let set = with(bench(), &[("lam", 90.0)]);
+    let set = with(bench(), &[("lam", 2.0)]);
     let w = &set.convert().unwrap().warnings[0];
-    assert_eq!(w.value, 90.0);
+    assert_eq!(w.value, 2.0);
     assert!(
-        w.plausible.contains("1.5708") && w.message.contains("degrees?"),
+        w.plausible.contains("1.5708")
+            && w.message.contains("degrees?")
+            && w.message.contains("114.6 degrees"),
         "{w}"
     );
+}
+
+/// Angles are refused beyond half a turn either way, in every form and in
+/// every angle of a form, so that 359.6 degrees is not "past horizontal".
+#[test]
+fn angles_beyond_half_a_turn_are_refused_naming_the_field_and_the_same_direction() {
+    let bench = || Benchmark::published().to_set();
+    let schwinn = || preset("schwinn-varsity").unwrap().set;
+    let tensor = || ParameterSet::from_hand(&schwinn().to_hand().unwrap(), Units::Thesis);
+    let cases = [
+        (with(schwinn(), &[("lambda", 359.6)]), "lambda", "-0.4"),
+        (with(schwinn(), &[("alpha_r", -190.0)]), "alpha_r", "170"),
+        (with(schwinn(), &[("alpha_f", 180.5)]), "alpha_f", "-179.5"),
+        (with(tensor(), &[("lambda", 540.0)]), "lambda", "180"),
+        (with(bench(), &[("lam", 18.0)]), "lam", "degrees?"),
+    ];
+    for (set, field, says) in cases {
+        let e = set.convert().expect_err(field);
+        assert_eq!(e.field(), Some(field), "{e}");
+        assert!(
+            e.to_string().contains("beyond half a turn") && e.to_string().contains(says),
+            "{e}"
+        );
+    }
+    for (set, v) in [(schwinn(), 180.0), (schwinn(), -180.0)] {
+        assert!(with(set, &[("alpha_r", v)]).convert().is_ok());
+    }
+    assert!(with(bench(), &[("lam", std::f64::consts::PI)]).convert().is_ok());
 }
 
 #[test]

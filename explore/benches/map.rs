@@ -14,7 +14,7 @@ use std::time::Duration;
 use whipple_explore::evaluate::Metric;
 use whipple_explore::heatmap::{self, Labels};
 use whipple_explore::map::{Grid, Map, Options};
-use whipple_explore::optimize::{optimize, Objective, Speeds};
+use whipple_explore::optimize::{optimize, Admit, Objective, Speeds};
 use whipple_explore::settling::Scope;
 use whipple_explore::sweep::{Bounds, Sweep};
 use whipple_model::presets::preset;
@@ -176,7 +176,7 @@ fn optimum(c: &mut Criterion) {
             .collect();
         group.bench_function(preset_name, |b| {
             b.iter(|| {
-                optimize(&t, &bounds, Objective::MinStableSpeed, speeds)
+                optimize(&t, &bounds, Objective::MinStableSpeed, speeds, Admit::Plausible)
                     .unwrap()
                     .evaluated
             })

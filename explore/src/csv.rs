@@ -4,12 +4,13 @@
 //! [`compact`]). The settling columns (time to half amplitude in s,
 //! largest real part in 1/s) are blank unless the map was computed within
 //! a scope of speeds; the time is also blank where the design is not stable
-//! throughout it, and the reason says so.
+//! throughout it, and the reason says so. The last column, `warnings`,
+//! is always there: what is implausible about the design (as `stability`
+//! words it, `; ` between two), empty for a plausible or blank one.
 
-use crate::evaluate::{Blank, Outcome};
+use crate::evaluate::{Analysed, Blank, Outcome};
 use crate::map::Map;
 use std::fmt::Write;
-use whipple_model::hurwitz::Hurwitz;
 use whipple_model::number::compact;
 
 /// What the map's PNG says of who wrote it (its `Software` text), so that
@@ -28,7 +29,7 @@ pub fn parts<'m>(map: &'m Map, speed_unit: &str) -> Option<(String, &'m [String]
     let _ = writeln!(
         head,
         "{},{},status,min_stable_speed_{speed_unit},stable_width_{speed_unit},weave_speed_{speed_unit},\
-         capsize_speed_{speed_unit},stable_intervals_{speed_unit},time_to_half_s,max_real_part_per_s,reason",
+         capsize_speed_{speed_unit},stable_intervals_{speed_unit},time_to_half_s,max_real_part_per_s,reason,warnings",
         g.x.field.name(),
         g.y.field.name()
     );
@@ -46,13 +47,14 @@ pub(crate) fn row(
     out: &mut String,
     x: f64,
     y: f64,
-    analysis: Result<&Hurwitz, &Blank>,
+    analysis: Result<&Analysed, &Blank>,
     cell: &Outcome,
     factor: f64,
 ) {
     let _ = write!(out, "{},{},", compact(x), compact(y));
     match (analysis, cell) {
-        (Ok(h), Ok(s)) => {
+        (Ok(a), Ok(s)) => {
+            let h = &a.hurwitz;
             out.push_str(if h.intervals.is_empty() {
                 "never-stable"
             } else {
@@ -92,11 +94,23 @@ pub(crate) fn row(
             } else {
                 ""
             };
-            let _ = writeln!(out, ",{reason}");
+            let _ = write!(out, ",{reason},");
+            warnings(out, a);
+            out.push('\n');
         }
         (Err(blank), _) | (_, Err(blank)) => {
             // Quoted: the reason may hold commas; it holds no quotes.
-            let _ = writeln!(out, "invalid,,,,,,,,\"{blank}\"");
+            let _ = writeln!(out, "invalid,,,,,,,,\"{blank}\",");
         }
     }
+}
+
+/// The design's warnings as one CSV field: nothing when there are none,
+/// else quoted (they hold commas), quotes doubled.
+fn warnings(out: &mut String, a: &Analysed) {
+    if a.issues.is_empty() {
+        return;
+    }
+    let text: Vec<String> = a.issues.iter().map(|i| i.warning().to_string()).collect();
+    let _ = write!(out, "\"{}\"", text.join("; ").replace('"', "\"\""));
 }

@@ -2,10 +2,13 @@
 //! template, its coefficients, and the closed-form analysis
 //! ([`whipple_model::hurwitz::analyse`], the one stability kernel), reduced
 //! to the numbers a map colours by; with a [`Scope`] of speeds, also how
-//! fast it settles there ([`crate::settling`]).
+//! fast it settles there ([`crate::settling`]). Each design is also checked
+//! for what is implausible about it ([`whipple_model::plausibility`]), as
+//! `stability` checks its one design.
 
 use crate::settling::{settling, Scope, Settling};
 use whipple_model::hurwitz::{analyse, Hurwitz};
+use whipple_model::plausibility::{self, Issues, Kinds};
 use whipple_model::system::SpeedModel;
 use whipple_model::values::{FormValues, Template, Violation};
 
@@ -32,17 +35,46 @@ impl std::fmt::Display for Blank {
     }
 }
 
-/// The model of the design with `values` and its analysis.
-pub fn analyse_model(template: &Template, values: &FormValues) -> Result<(SpeedModel, Hurwitz), Blank> {
+/// One design analysed: its model, the closed-form analysis, and what is
+/// implausible about it (its parameters, and stability only faster than sound).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Analysed {
+    /// The coefficients as polynomials in the speed.
+    pub model: SpeedModel,
+    /// The closed-form analysis.
+    pub hurwitz: Hurwitz,
+    /// What is implausible about it.
+    pub issues: Issues,
+}
+
+impl Analysed {
+    /// The kinds of [`Analysed::issues`].
+    pub fn implausible(&self) -> Kinds {
+        self.issues.iter().map(|i| i.kind()).collect()
+    }
+}
+
+/// The model of the design with `values`, its analysis and its issues.
+pub fn analyse_model(template: &Template, values: &FormValues) -> Result<Analysed, Blank> {
     let design = template.design(values).map_err(Blank::Invalid)?;
     let model = design.speed_model().map_err(|_| Blank::Overflow)?;
-    let h = analyse(&model);
-    Ok((model, h))
+    let hurwitz = analyse(&model);
+    let mut issues = plausibility::issues(values, &design.hand);
+    let lowest = hurwitz.intervals.first().map(|iv| iv.low);
+    if let Some(i) = lowest.and_then(|v| plausibility::faster_than_sound(v, values.units())) {
+        // At most five issues of the parameters: there is room.
+        issues.push(i);
+    }
+    Ok(Analysed {
+        model,
+        hurwitz,
+        issues,
+    })
 }
 
 /// The analysis of the design with `values`.
 pub fn analyse_values(template: &Template, values: &FormValues) -> Result<Hurwitz, Blank> {
-    analyse_model(template, values).map(|(_, h)| h)
+    analyse_model(template, values).map(|a| a.hurwitz)
 }
 
 /// What a map keeps of one design's analysis (speeds in base units).
@@ -58,6 +90,8 @@ pub struct Summary {
     pub capsize: Option<f64>,
     /// How fast it settles within the scope, when one was given.
     pub settling: Option<Settling>,
+    /// What is implausible about it (empty for a plausible design).
+    pub implausible: Kinds,
 }
 
 impl Summary {
@@ -75,21 +109,24 @@ impl Summary {
             weave: h.weave_speed(),
             capsize: h.capsize_speed(),
             settling: None,
+            implausible: Kinds::default(),
         }
     }
 
-    /// The summary of the design of `model` (analysed as `h`), with how
-    /// fast it settles within `scope` when given.
-    pub fn with_scope(model: &SpeedModel, h: &Hurwitz, limit: f64, scope: Option<Scope>) -> Outcome {
+    /// The summary of the design `a`, with how fast it settles within
+    /// `scope` when given.
+    pub fn with_scope(a: &Analysed, limit: f64, scope: Option<Scope>) -> Outcome {
         let settling = match scope {
             None => None,
-            Some(scope) => {
-                Some(settling(model, h, scope).map_err(|e| Blank::NoEigenvalues(failed_at(e, scope)))?)
-            }
+            Some(scope) => Some(
+                settling(&a.model, &a.hurwitz, scope)
+                    .map_err(|e| Blank::NoEigenvalues(failed_at(e, scope)))?,
+            ),
         };
         Ok(Summary {
             settling,
-            ..Summary::of(h, limit)
+            implausible: a.implausible(),
+            ..Summary::of(&a.hurwitz, limit)
         })
     }
 }
@@ -109,8 +146,7 @@ pub type Outcome = Result<Summary, Blank>;
 /// The outcome of the design with `values`, widths counted up to `limit`,
 /// how fast it settles within `scope` when given.
 pub fn evaluate(template: &Template, values: &FormValues, limit: f64, scope: Option<Scope>) -> Outcome {
-    let (model, h) = analyse_model(template, values)?;
-    Summary::with_scope(&model, &h, limit, scope)
+    Summary::with_scope(&analyse_model(template, values)?, limit, scope)
 }
 
 /// What a metric's values are.

@@ -7,6 +7,7 @@ use crate::evaluate::{analyse_model, Blank, Outcome, Summary};
 use crate::settling::Scope;
 use crate::sweep::{SpecError, Sweep};
 use rayon::prelude::*;
+use whipple_model::plausibility::{Kind, Kinds};
 use whipple_model::values::{Template, Violation};
 
 /// The grid: `x` across, `y` up.
@@ -74,12 +75,18 @@ impl Map {
                 values.set(grid.x.field, grid.x.value(i));
                 let analysis = analyse_model(template, &values);
                 *cell = match &analysis {
-                    Ok((model, h)) => Summary::with_scope(model, h, options.width_limit, options.scope),
+                    Ok(a) => Summary::with_scope(a, options.width_limit, options.scope),
                     Err(e) => Err(*e),
                 };
                 if let (Some(t), Some(factor)) = (text.as_deref_mut(), options.csv_speed_factor) {
-                    let h = analysis.as_ref().map(|a| &a.1);
-                    csv::row(t, grid.x.value(i), grid.y.value(j), h, cell, factor);
+                    csv::row(
+                        t,
+                        grid.x.value(i),
+                        grid.y.value(j),
+                        analysis.as_ref(),
+                        cell,
+                        factor,
+                    );
                 }
             }
             row_done();
@@ -106,6 +113,13 @@ impl Map {
     pub fn at(&self, i: usize, j: usize) -> &Outcome {
         &self.cells[j * self.grid.x.steps + i]
     }
+
+    /// What is implausible about the design at column `i`, row `j` (empty
+    /// for a plausible one, and for a blank one, which has no analysis):
+    /// for a heat map to mark.
+    pub fn implausible(&self, i: usize, j: usize) -> Kinds {
+        self.at(i, j).as_ref().map_or(Kinds::default(), |s| s.implausible)
+    }
 }
 
 /// How many designs of a map are stable somewhere, never stable, and
@@ -118,6 +132,12 @@ pub struct Tally {
     pub never_stable: usize,
     /// Each reason a design is blank (its first instance) and how many are.
     pub blank: Vec<(Blank, usize)>,
+    /// How many analysed designs are implausible (counted among the
+    /// stable and never stable too).
+    pub implausible: usize,
+    /// How many are implausible for each kind of reason, in
+    /// [`Kind::ALL`]'s order, kinds of no design left out.
+    pub implausible_by_kind: Vec<(Kind, usize)>,
 }
 
 /// Which blank designs are counted together: the same broken rule of the
@@ -128,6 +148,7 @@ fn kind(b: &Blank) -> (u8, &'static str) {
         Blank::Invalid(Violation::NotPositive { field, .. }) => (1, field),
         Blank::Invalid(Violation::AllZero { part }) => (2, part),
         Blank::Invalid(Violation::NotSemidefinite { part, .. }) => (3, part),
+        Blank::Invalid(Violation::Angle { field, .. }) => (6, field),
         Blank::Overflow => (4, ""),
         Blank::NoEigenvalues(_) => (5, ""),
     }
@@ -140,8 +161,17 @@ impl Map {
             stable: 0,
             never_stable: 0,
             blank: Vec::new(),
+            implausible: 0,
+            implausible_by_kind: Vec::new(),
         };
+        let mut by_kind = [0; Kind::ALL.len()];
         for c in &self.cells {
+            if let Ok(s) = c {
+                t.implausible += usize::from(!s.implausible.is_empty());
+                for (n, k) in by_kind.iter_mut().zip(Kind::ALL) {
+                    *n += usize::from(s.implausible.contains(k));
+                }
+            }
             match c {
                 Ok(s) if s.lowest.is_some() => t.stable += 1,
                 Ok(_) => t.never_stable += 1,
@@ -151,6 +181,11 @@ impl Map {
                 },
             }
         }
+        t.implausible_by_kind = Kind::ALL
+            .into_iter()
+            .zip(by_kind)
+            .filter(|(_, n)| *n > 0)
+            .collect();
         t
     }
 }

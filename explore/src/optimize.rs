@@ -9,13 +9,18 @@
 //! it is below a tolerance. Every design is analysed exactly, and once.
 //! The settling objectives measure each design within a [`Scope`] of
 //! speeds ([`crate::settling`]), its stability there decided exactly.
+//! Implausible designs (a mass centre below the ground, a part with
+//! inertia but no mass: [`whipple_model::plausibility`]) do not count
+//! unless [`Admit::Any`] admits them: a search is drawn to the edge of the
+//! bounds, where nonsense often scores best.
 
-use crate::evaluate::{analyse_model, evaluate, Blank, Summary};
+use crate::evaluate::{analyse_model, Analysed, Blank, Summary};
 use crate::settling::{settling, Scope};
 use crate::sweep::Bounds;
 use rayon::prelude::*;
 use rustc_hash::FxHashMap;
 use whipple_model::hurwitz::Hurwitz;
+use whipple_model::plausibility::{Issue, Issues};
 use whipple_model::system::SpeedModel;
 use whipple_model::values::{FormValues, Template};
 
@@ -109,6 +114,15 @@ pub struct Speeds {
     pub scope: Option<Scope>,
 }
 
+/// Which designs count.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Admit {
+    /// Only plausible designs.
+    Plausible,
+    /// Every design, implausible ones too.
+    Any,
+}
+
 /// The best design found.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Optimum {
@@ -116,23 +130,28 @@ pub struct Optimum {
     pub values: FormValues,
     /// Its analysis.
     pub summary: Summary,
+    /// What is implausible about it (empty unless [`Admit::Any`]).
+    pub issues: Issues,
     /// How many designs the search analysed.
     pub evaluated: usize,
 }
 
 /// The search over `bounds` (distinct parameters) from `template`'s base
-/// values; when no design the search analysed counts, what it saw.
+/// values among the designs `admit` lets count; when none the search
+/// analysed counts, what it saw.
 pub fn optimize(
     template: &Template,
     bounds: &[Bounds],
     objective: Objective,
     speeds: Speeds,
+    admit: Admit,
 ) -> Result<Optimum, NotFound> {
     let search = Search {
         template,
         bounds,
         objective,
         speeds,
+        admit,
     };
     assert!(
         bounds.len() <= MAX_PARAMETERS,
@@ -177,14 +196,24 @@ pub fn optimize(
                 _ => None,
             }),
             stable: assessed.iter().filter(|a| a.1 == Assessment::Stable).count(),
+            implausible: assessed
+                .iter()
+                .filter(|a| matches!(a.1, Assessment::Implausible(_)))
+                .count(),
+            first_implausible: assessed.iter().find_map(|a| match a.1 {
+                Assessment::Implausible(i) => Some(i),
+                _ => None,
+            }),
         });
     };
     let values = search.values(&point);
-    let summary = evaluate(template, &values, speeds.width_limit, speeds.scope)
+    let analysed = analyse_model(template, &values).expect("the best design was analysed, so valid");
+    let summary = Summary::with_scope(&analysed, speeds.width_limit, speeds.scope)
         .expect("the best design was analysed, so valid");
     Ok(Optimum {
         values,
         summary,
+        issues: analysed.issues,
         evaluated,
     })
 }
@@ -194,6 +223,7 @@ struct Search<'a> {
     bounds: &'a [Bounds],
     objective: Objective,
     speeds: Speeds,
+    admit: Admit,
 }
 
 impl Search<'_> {
@@ -211,19 +241,23 @@ impl Search<'_> {
 
     /// The score of the design at `point`, and what it is.
     fn assess(&self, point: &[f64]) -> (f64, Assessment) {
+        let score = |a: &Analysed| self.objective.score(&a.model, &a.hurwitz, self.speeds);
         match analyse_model(self.template, &self.values(point)) {
             Err(blank) => (f64::INFINITY, Assessment::Blank(blank)),
+            Ok(a) if self.admit == Admit::Plausible && !a.issues.is_empty() => {
+                (f64::INFINITY, Assessment::Implausible(a.issues[0]))
+            }
             // Every design has a largest real part, stable or not.
-            Ok((m, h)) if self.objective == Objective::MaxRealPart => {
-                let kind = if h.intervals.is_empty() {
+            Ok(a) if self.objective == Objective::MaxRealPart => {
+                let kind = if a.hurwitz.intervals.is_empty() {
                     Assessment::NeverStable
                 } else {
                     Assessment::Stable
                 };
-                (self.objective.score(&m, &h, self.speeds), kind)
+                (score(&a), kind)
             }
-            Ok((_, h)) if h.intervals.is_empty() => (f64::INFINITY, Assessment::NeverStable),
-            Ok((m, h)) => (self.objective.score(&m, &h, self.speeds), Assessment::Stable),
+            Ok(a) if a.hurwitz.intervals.is_empty() => (f64::INFINITY, Assessment::NeverStable),
+            Ok(a) => (score(&a), Assessment::Stable),
         }
     }
 
@@ -331,6 +365,8 @@ fn bits(point: &[f64]) -> Vec<u64> {
 enum Assessment {
     /// Out of range, or overflowing.
     Blank(Blank),
+    /// Implausible, and not admitted: the first thing wrong with it.
+    Implausible(Issue),
     /// Stable at no speed.
     NeverStable,
     /// Stable at some speed (its score says whether as the objective needs).
@@ -350,6 +386,10 @@ pub struct NotFound {
     /// objective needs (no band at least `min_width` wide, or none below
     /// the width's limit).
     pub stable: usize,
+    /// How many of the grid's were implausible and not admitted.
+    pub implausible: usize,
+    /// The first of them's first issue.
+    pub first_implausible: Option<Issue>,
 }
 
 /// A point of the search and its score.

@@ -4,7 +4,7 @@
 //! (lbm, in, s, degrees); `k_psi` in lbm in^2/s^2 per radian.
 
 use whipple_explore::evaluate::{analyse_values, evaluate, Summary};
-use whipple_explore::optimize::{optimize, Objective, Speeds};
+use whipple_explore::optimize::{optimize, Admit, Objective, Speeds};
 use whipple_explore::sweep::Bounds;
 use whipple_model::hurwitz::Hurwitz;
 use whipple_model::presets::preset;
@@ -142,18 +142,39 @@ fn a_negative_steer_spring_stabilizes_the_schwinn_with_negative_trail() {
         min_width,
         scope: None,
     };
-    let widest = optimize(&t, &bounds, Objective::MaxStableWidth, speeds(0.0)).unwrap();
+    let widest = optimize(
+        &t,
+        &bounds,
+        Objective::MaxStableWidth,
+        speeds(0.0),
+        Admit::Plausible,
+    )
+    .unwrap();
     let (k, s) = (widest.values.get(k_psi), widest.summary);
     assert!(close(k, -260_193.0, 5.0), "widest band at k_psi = {k}");
     assert!(close(s.lowest.unwrap() / MPH, 37.906, 1e-3), "{s:?}");
     assert!(close(s.width / MPH, 12.094, 1e-3), "{s:?}");
     assert!(close(s.capsize.unwrap() / MPH, 50.0, 1e-3), "{s:?}");
     // The lowest stable speed, of a band of any width: the onset.
-    let slowest = optimize(&t, &bounds, Objective::MinStableSpeed, speeds(0.0)).unwrap();
+    let slowest = optimize(
+        &t,
+        &bounds,
+        Objective::MinStableSpeed,
+        speeds(0.0),
+        Admit::Plausible,
+    )
+    .unwrap();
     let k = slowest.values.get(k_psi);
     assert!(close(k, stable, 0.01), "{k}");
     // Of a band at least 1 mph wide: a stiffer spring, a faster start.
-    let wide = optimize(&t, &bounds, Objective::MinStableSpeed, speeds(MPH)).unwrap();
+    let wide = optimize(
+        &t,
+        &bounds,
+        Objective::MinStableSpeed,
+        speeds(MPH),
+        Admit::Plausible,
+    )
+    .unwrap();
     let band = wide.summary;
     assert!(wide.values.get(k_psi) < stable && band.lowest.unwrap() / MPH > onset_band[0].0);
     let width = (band.capsize.unwrap() - band.lowest.unwrap()) / MPH;

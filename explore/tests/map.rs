@@ -6,11 +6,12 @@ use whipple_explore::evaluate::{Blank, Metric};
 use whipple_explore::file::parameter_file;
 use whipple_explore::heatmap::{self, Labels, INVALID, NO_VALUE};
 use whipple_explore::map::{Grid, Map, Options};
-use whipple_explore::optimize::{optimize, Objective, Speeds, GRID_BUDGET};
+use whipple_explore::optimize::{optimize, Admit, Objective, Speeds, GRID_BUDGET};
 use whipple_explore::sweep::{in_form_for, Bounds, SpecError, Sweep};
 use whipple_model::form::Form;
 use whipple_model::hurwitz::analyse;
 use whipple_model::params::ParameterSet;
+use whipple_model::plausibility::Kind;
 use whipple_model::presets::preset;
 use whipple_model::values::Template;
 
@@ -82,7 +83,7 @@ fn out_of_range_values_are_blank_cells_with_their_reason() {
     assert!(matches!(m.at(0, 3), Err(Blank::Invalid(_))));
     let text = csv::text(&m, "mph").unwrap();
     assert!(
-        text.contains("\n-5,0,invalid,,,,,,,,\"field m_f: a mass must not be negative, got -5\"\n"),
+        text.contains("\n-5,0,invalid,,,,,,,,\"field m_f: a mass must not be negative, got -5\",\n"),
         "{text}"
     );
 }
@@ -97,7 +98,7 @@ fn csv_has_one_row_per_cell_with_the_exact_intervals() {
     // The header comes first, with no comment before it (pandas, R, spreadsheets).
     assert_eq!(
         lines[0],
-        "c_f,lambda,status,min_stable_speed_mph,stable_width_mph,weave_speed_mph,capsize_speed_mph,stable_intervals_mph,time_to_half_s,max_real_part_per_s,reason"
+        "c_f,lambda,status,min_stable_speed_mph,stable_width_mph,weave_speed_mph,capsize_speed_mph,stable_intervals_mph,time_to_half_s,max_real_part_per_s,reason,warnings"
     );
     // The base design (c_f = 1, lambda = 15) is the last row's middle cell.
     let base: Vec<&str> = lines[1 + 7].split(',').collect();
@@ -107,8 +108,45 @@ fn csv_has_one_row_per_cell_with_the_exact_intervals() {
     assert_eq!(a.parse::<f64>().unwrap(), low);
     assert!((low - 8.4674).abs() < 5e-5 && (b.parse::<f64>().unwrap() - 11.8674).abs() < 5e-5);
     for l in &lines[1..] {
-        assert_eq!(l.split(',').count(), 11, "{l}");
+        // The warnings column is there, empty: every design is plausible.
+        assert_eq!(l.split(',').count(), 12, "{l}");
+        assert!(l.ends_with(','), "{l}");
     }
+}
+
+/// What is implausible is computed and kept, but marked in every cell of
+/// the map, counted, and worded in the CSV's last column: a mass centre
+/// below the ground, a trail 2.4 times the wheelbase, stable only faster
+/// than sound.
+#[test]
+fn implausible_designs_are_marked_counted_and_warned_about_in_the_csv() {
+    let (_, t) = schwinn();
+    // h_r below zero in 2 of 5 columns; c_f = 98.4 (2.4 times c_w = 41) in 1 of 2 rows.
+    let m = map(&t, "h_r=-100:100:5", "c_f=0:98.4:2", true);
+    let tally = m.tally();
+    assert_eq!(tally.implausible, 2 * 2 + 3);
+    assert_eq!(
+        tally.implausible_by_kind,
+        [(Kind::LongTrail, 5), (Kind::BelowGround, 4)]
+    );
+    assert!(m.implausible(0, 0).contains(Kind::BelowGround));
+    assert!(!m.implausible(4, 0).contains(Kind::BelowGround) && m.implausible(4, 0).is_empty());
+    assert!(m.implausible(4, 1).contains(Kind::LongTrail));
+    let text = csv::text(&m, "mph").unwrap();
+    let row = |x: &str, y: &str| {
+        let start = format!("\n{x},{y},");
+        let at = text.find(&start).unwrap_or_else(|| panic!("{start} in {text}"));
+        text[at + 1..].lines().next().unwrap().to_owned()
+    };
+    assert!(row("-100", "0").ends_with("\"h_r = -100: a mass centre 100 in below the ground (plausible: h_r > 0 (z is down in the benchmark form, heights are up otherwise))\""), "{}", row("-100", "0"));
+    assert!(row("100", "98.4").contains("c_f = 98.4: the trail is as long as the wheelbase or longer"));
+    assert!(row("100", "0").ends_with(','));
+    // A steer spring that keeps every speed below sound unstable.
+    let sound = map(&t, "k_psi=-1e30:-1e29:2", "c_f=0:1:2", false);
+    assert!(sound
+        .tally()
+        .implausible_by_kind
+        .contains(&(Kind::FasterThanSound, 4)));
 }
 
 fn labels(t: &Template, m: &Map) -> Labels {
@@ -234,12 +272,57 @@ fn bounds(t: &Template, specs: &[&str]) -> Vec<Bounds> {
         .collect()
 }
 
+/// A search is drawn to the edge of its bounds, where nonsense scores
+/// best: implausible designs do not count unless admitted, and an admitted
+/// one carries what is implausible about it.
+#[test]
+fn the_search_skips_implausible_designs_unless_admitted() {
+    let (_, t) = schwinn();
+    let cases: [(&[&str], Kind, &str); 2] = [
+        (&["h_r=-100:100", "m_r=0:300"], Kind::BelowGround, "h_r"),
+        (&["m_f=0:100"], Kind::InertiaWithoutMass, "m_f"),
+    ];
+    for (specs, kind, field) in cases {
+        let b = bounds(&t, specs);
+        let f = t.field(field).unwrap();
+        let admitted = optimize(&t, &b, Objective::MinStableSpeed, SPEEDS, Admit::Any).unwrap();
+        assert!(
+            admitted.summary.implausible.contains(kind),
+            "{specs:?}: {admitted:?}"
+        );
+        assert!(admitted.issues.iter().any(|i| i.kind() == kind), "{specs:?}");
+        let best = optimize(&t, &b, Objective::MinStableSpeed, SPEEDS, Admit::Plausible).unwrap();
+        assert!(
+            best.summary.implausible.is_empty() && best.issues.is_empty(),
+            "{specs:?}: {best:?}"
+        );
+        assert!(
+            best.values.get(f) > 0.0,
+            "{specs:?}: {field} = {}",
+            best.values.get(f)
+        );
+        assert!(best.summary.lowest > admitted.summary.lowest, "{specs:?}");
+    }
+    // Nothing plausible within the bounds: the search says so.
+    let b = bounds(&t, &["h_r=-100:-1"]);
+    let why = optimize(&t, &b, Objective::MinStableSpeed, SPEEDS, Admit::Plausible).unwrap_err();
+    assert!(
+        why.implausible > 0
+            && why
+                .first_implausible
+                .is_some_and(|i| i.kind() == Kind::BelowGround)
+    );
+}
+
 #[test]
 fn the_optimum_is_deterministic_and_its_parameter_file_reproduces_it() {
     let (set, t) = schwinn();
     let b = bounds(&t, &["c_f=0:3", "lambda=5:30", "d=0:4", "Cf_over_af=30:80"]);
-    let best = optimize(&t, &b, Objective::MinStableSpeed, SPEEDS).unwrap();
-    assert_eq!(best, optimize(&t, &b, Objective::MinStableSpeed, SPEEDS).unwrap());
+    let best = optimize(&t, &b, Objective::MinStableSpeed, SPEEDS, Admit::Plausible).unwrap();
+    assert_eq!(
+        best,
+        optimize(&t, &b, Objective::MinStableSpeed, SPEEDS, Admit::Plausible).unwrap()
+    );
     // The grid (17^4 designs for four parameters) and the zoom.
     assert!(
         best.evaluated > 17usize.pow(4) && best.evaluated < 5 * GRID_BUDGET,
@@ -264,6 +347,7 @@ fn the_optimum_is_deterministic_and_its_parameter_file_reproduces_it() {
         &bounds(&primitive, &["m_f=1:20"]),
         Objective::MaxStableWidth,
         SPEEDS,
+        Admit::Plausible,
     );
     let why = tried.unwrap_err();
     assert_eq!((why.evaluated, why.blank, why.stable), (201, 0, 0));
@@ -311,7 +395,7 @@ fn the_search_is_no_worse_than_a_dense_grid() {
         ),
     ] {
         let b = bounds(&t, specs);
-        let best = optimize(&t, &b, Objective::MinStableSpeed, SPEEDS).unwrap();
+        let best = optimize(&t, &b, Objective::MinStableSpeed, SPEEDS, Admit::Plausible).unwrap();
         let found = best.summary.lowest.unwrap();
         let dense = dense_grid_best(&t, &b, n);
         assert!(
@@ -333,6 +417,7 @@ fn a_monotone_objective_ends_at_its_bound() {
         &bounds(&t, &["Cf_over_af=10:200"]),
         Objective::MinStableSpeed,
         SPEEDS,
+        Admit::Plausible,
     )
     .unwrap();
     assert_eq!(best.values.get(t.field("Cf_over_af").unwrap()), 200.0);

@@ -58,7 +58,7 @@ pub enum Kind {
     PastHorizontal,
     /// The trail as long as the wheelbase or longer.
     LongTrail,
-    /// A mass centre below the ground.
+    /// A mass centre on or below the ground.
     BelowGround,
     /// A part with inertia but no mass.
     InertiaWithoutMass,
@@ -380,7 +380,8 @@ pub fn issues(values: &FormValues, p: &Parameters) -> Issues {
         });
     }
     for ((field, plausible), height) in r.heights.into_iter().zip(heights(values, p)) {
-        if height < 0.0 {
+        // A mass centre on the ground is no more a bicycle's than one under it.
+        if height <= 0.0 {
             out.push(Issue::BelowGround {
                 field: field.name(),
                 value: values.get(field),

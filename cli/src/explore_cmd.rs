@@ -14,11 +14,11 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 use whipple_explore::compare::{self, SpeedUnit};
 use whipple_explore::csv;
-use whipple_explore::evaluate::{evaluate, Metric, Quantity, Summary};
+use whipple_explore::evaluate::{analyse_model, evaluate, Metric, Quantity, Summary};
 use whipple_explore::file::parameter_file;
 use whipple_explore::heatmap::{self, Labels};
-use whipple_explore::map::{threads, Grid, Map, Options};
-use whipple_explore::optimize::{optimize, Objective, Speeds, MAX_PARAMETERS};
+use whipple_explore::map::{threads, Grid, Map, Options, Tally};
+use whipple_explore::optimize::{optimize, Admit, Objective, Speeds, MAX_PARAMETERS};
 use whipple_explore::settling::Scope;
 use whipple_explore::sweep::{distinct, in_form_for, name_of, Bounds, Sweep};
 use whipple_model::number::{compact, fixed};
@@ -27,6 +27,7 @@ use whipple_model::presets::{preset, NAMES};
 use whipple_model::units::Units;
 use whipple_model::values::Template;
 use whipple_report::default_range;
+use whipple_report::stability::Stability;
 
 /// A map drawn after this long shows a progress bar on a terminal.
 const QUIET_FOR: Duration = Duration::from_secs(1);
@@ -142,6 +143,11 @@ pub struct ExploreArgs {
     max_speed: Option<f64>,
     #[command(flatten)]
     scope: ScopeArgs,
+    /// Let implausible designs (a mass centre below the ground, a trail
+    /// longer than the wheelbase...) be the map's lowest and highest values;
+    /// they are marked and counted either way.
+    #[arg(long)]
+    allow_implausible: bool,
 }
 
 /// The options of `optimize`.
@@ -165,6 +171,10 @@ pub struct OptimizeArgs {
     min_width: Option<f64>,
     #[command(flatten)]
     scope: ScopeArgs,
+    /// Let the search return an implausible design (a mass centre below
+    /// the ground, a part with inertia but no mass...), with its warnings.
+    #[arg(long)]
+    allow_implausible: bool,
 }
 
 /// The options of `compare`.
@@ -177,8 +187,8 @@ pub struct CompareArgs {
     #[arg(long, value_name = "FILE")]
     plot: Option<PathBuf>,
     /// The plot's highest speed (mph when every bicycle is in the thesis's
-    /// units, else m/s; default 30 mph, 12 m/s).
-    #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
+    /// units, else m/s; default 30 mph, 12 m/s). Only with --plot.
+    #[arg(long, value_name = "SPEED", allow_hyphen_values = true, requires = "plot", value_parser = positive_speed)]
     to: Option<f64>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = CompareFormat::Text)]
@@ -197,6 +207,14 @@ fn load(bicycle: &Bicycle, ranges: &[&str]) -> Result<(Source, ParameterSet, Tem
     }
     let template = set.template().map_err(input)?;
     Ok((source, set, template))
+}
+
+/// A positive finite speed, for clap (a malformed one is a malformed command line).
+fn positive_speed(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(format!("{text:?} is not a positive finite speed")),
+    }
 }
 
 /// `--max-speed` in base units: positive and finite.
@@ -316,7 +334,19 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
     let computed = start.elapsed();
     let base = (template.base().get(x.field), template.base().get(y.field));
     let described = format!("{} over {} and {}", source.name, x.field.name(), y.field.name());
-    let mut report = summary(&source, &template, &map, (metric, scope), limit, base, computed);
+    let admit = match args.allow_implausible {
+        true => Admit::Any,
+        false => Admit::Plausible,
+    };
+    let mut report = summary(
+        &source,
+        &template,
+        &map,
+        (metric, scope, admit),
+        limit,
+        base,
+        computed,
+    );
     let image: Option<Vec<u8>> = args.output.as_ref().map(|_| {
         let (unit, unit_factor, saturate) = match metric.quantity() {
             Quantity::Speed => (units.table_speed(), factor, limit),
@@ -407,7 +437,7 @@ fn summary(
     source: &Source,
     template: &Template,
     map: &Map,
-    (metric, scope): (Metric, Option<Scope>),
+    (metric, scope, admit): (Metric, Option<Scope>, Admit),
     limit: f64,
     base: (f64, f64),
     took: Duration,
@@ -448,6 +478,7 @@ fn summary(
     for (reason, n) in &t.blank {
         o += &format!("  {n} blank, e.g. {reason}\n");
     }
+    o += &implausible_lines(template, map, &t, admit);
     if let Some(s) = scope {
         let throughout = map
             .cells
@@ -469,11 +500,14 @@ fn summary(
             compact(g.y.value(j))
         )
     };
-    let values = map
-        .cells
-        .iter()
-        .enumerate()
-        .filter_map(|(k, c)| c.as_ref().ok().and_then(|s| metric.value(s)).map(|v| (k, v)));
+    let counts = |s: &Summary| admit == Admit::Any || s.implausible.is_empty();
+    let values = map.cells.iter().enumerate().filter_map(|(k, c)| {
+        c.as_ref()
+            .ok()
+            .filter(|s| counts(s))
+            .and_then(|s| metric.value(s))
+            .map(|v| (k, v))
+    });
     let lowest = values.clone().min_by(|a, b| a.1.total_cmp(&b.1));
     let highest = values.max_by(|a, b| a.1.total_cmp(&b.1));
     match (lowest, highest) {
@@ -501,6 +535,31 @@ fn summary(
             Err(e) => e.to_string(),
         }
     );
+    o
+}
+
+/// The count of implausible designs, one line per kind with its first
+/// design's warning, and whether they count among the metric's range.
+fn implausible_lines(template: &Template, map: &Map, t: &Tally, admit: Admit) -> String {
+    let mut o = format!("implausible: {}", t.implausible);
+    o += match (t.implausible, admit) {
+        (0, _) => "\n",
+        (_, Admit::Any) => " (admitted by --allow-implausible)\n",
+        (_, Admit::Plausible) => " (left out of the range below; --allow-implausible admits them)\n",
+    };
+    for (kind, n) in &t.implausible_by_kind {
+        let first = map
+            .cells
+            .iter()
+            .position(|c| c.as_ref().is_ok_and(|s| s.implausible.contains(*kind)));
+        let example = first
+            .and_then(|k| analyse_model(template, &map.values(template, k)).ok())
+            .and_then(|a| a.issues.into_iter().find(|i| i.kind() == *kind));
+        match example {
+            Some(i) => o += &format!("  {n} {}, e.g. {}\n", kind.name(), i.warning()),
+            None => o += &format!("  {n} {}\n", kind.name()),
+        }
+    }
     o
 }
 
@@ -537,6 +596,16 @@ pub fn optimize_cmd(args: OptimizeArgs) -> Result<(), CliError> {
         ObjectiveName::SettlingTime => Objective::SettlingTime,
         ObjectiveName::MaxRealPart => Objective::MaxRealPart,
     };
+    if args.min_width.is_some() && objective != Objective::MinStableSpeed {
+        return Err(CliError::Usage(format!(
+            "--min-width: --objective {} does not count bands; --min-width goes with min-stable-speed",
+            objective.name()
+        )));
+    }
+    let admit = match args.allow_implausible {
+        true => Admit::Any,
+        false => Admit::Plausible,
+    };
     let what = format!("--objective {}", objective.name());
     let scope = args.scope.scope(units, objective.needs_scope(), &what)?;
     let speeds = Speeds {
@@ -545,7 +614,7 @@ pub fn optimize_cmd(args: OptimizeArgs) -> Result<(), CliError> {
         scope,
     };
     let start = Instant::now();
-    let found = optimize(&template, &bounds, objective, speeds);
+    let found = optimize(&template, &bounds, objective, speeds, admit);
     let took = start.elapsed().as_secs_f64();
     let ranges: Vec<String> = bounds
         .iter()
@@ -556,6 +625,12 @@ pub fn optimize_cmd(args: OptimizeArgs) -> Result<(), CliError> {
         let n = why.evaluated;
         let unit = units.table_speed();
         CliError::Input(match (why.stable, why.first_blank) {
+            (0, _) if why.implausible > 0 => format!(
+                "no plausible design with {ranges} is stable at any speed ({n} designs analysed; {} of the \
+                 grid's skipped as implausible, the first because {}; --allow-implausible admits them)",
+                why.implausible,
+                why.first_implausible.map_or(String::new(), |i| i.warning().to_string())
+            ),
             (0, Some(blank)) if why.blank == n => {
                 format!("no design with {ranges} can be analysed (the first: {blank}; {n} designs analysed)")
             }
@@ -608,6 +683,15 @@ pub fn optimize_cmd(args: OptimizeArgs) -> Result<(), CliError> {
             base.map_or("not stable".into(), |s| describe(&s, limit, units))
         ),
     ];
+    let warnings: Vec<String> = best
+        .issues
+        .iter()
+        .map(|i| format!("warning: {}", i.warning()))
+        .collect();
+    for w in &warnings {
+        output::diagnostic(&format!("{w} (the optimum, admitted by --allow-implausible)"));
+    }
+    let comments: Vec<String> = comments.into_iter().chain(warnings).collect();
     output::print(&parameter_file(&set, &best.values, &fields, &comments))
 }
 
@@ -657,26 +741,28 @@ fn bicycle(name: &str) -> Result<Source, CliError> {
 pub fn compare_cmd(args: CompareArgs) -> Result<(), CliError> {
     let mut bicycles = Vec::new();
     let mut checked = Vec::new();
+    let mut cross_checks = Vec::new();
     for name in &args.bicycles {
         let source = bicycle(name)?;
-        let bicycle = compare::Bicycle::new(source.name.clone(), source.set.units, source.conversion.model);
-        // As `stability` warns: the parameters, and stability only faster than sound.
-        let warnings = source.warnings(&bicycle.hurwitz.intervals);
-        source.report(&warnings);
-        let warnings = whipple_report::json::warnings(&source, &warnings);
-        checked.push(json!({ "notes": source.conversion.notes, "warnings": warnings }));
-        bicycles.push(bicycle);
+        // As `stability` analyses, warns and cross-checks against eigenvalues.
+        let report = Stability::compute(&source, None)?;
+        source.report(&report.warnings);
+        let warnings = whipple_report::json::warnings(&source, &report.warnings);
+        let agree = report.analysis.eigenvalues_agree();
+        checked.push(
+            json!({ "notes": source.conversion.notes, "warnings": warnings, "eigenvalues_agree": agree }),
+        );
+        cross_checks.push(report.cross_check());
+        bicycles.push(compare::Bicycle::new(
+            source.name.clone(),
+            source.set.units,
+            source.conversion.model,
+        ));
     }
     let unit = SpeedUnit::of(&bicycles);
     let mut stdout_taken = false;
     if let Some(path) = &args.plot {
         let top = args.to.unwrap_or(unit.default_top());
-        if !(top.is_finite() && top > 0.0) {
-            return Err(CliError::Usage(format!(
-                "--to {}: not a positive finite speed",
-                compact(top)
-            )));
-        }
         let speeds: Vec<f64> = (0..=400).map(|k| top * f64::from(k) / 400.0).collect();
         let series = compare::eigenvalues(&bicycles, &speeds)
             .map_err(|(name, e)| CliError::Input(format!("--plot: {name}: {e}")))?;
@@ -693,10 +779,13 @@ pub fn compare_cmd(args: CompareArgs) -> Result<(), CliError> {
         CompareFormat::Text => compare::table(&bicycles),
         CompareFormat::Json => compare_json(&bicycles, &checked, unit),
     };
-    output::report(&text, stdout_taken)
+    output::report(&text, stdout_taken)?;
+    // After the table, as `stability` fails after its report.
+    Ok(cross_checks.into_iter().collect::<Result<(), _>>()?)
 }
 
-/// The table as JSON; `checked` holds each bicycle's `notes` and `warnings`.
+/// The table as JSON; `checked` holds each bicycle's `notes`, `warnings`
+/// and `eigenvalues_agree`.
 fn compare_json(bicycles: &[compare::Bicycle], checked: &[serde_json::Value], unit: SpeedUnit) -> String {
     let rows: Vec<serde_json::Value> = bicycles
         .iter()
@@ -708,6 +797,7 @@ fn compare_json(bicycles: &[compare::Bicycle], checked: &[serde_json::Value], un
                 "name": b.name,
                 "notes": c["notes"],
                 "warnings": c["warnings"],
+                "eigenvalues_agree": c["eigenvalues_agree"],
                 "stable_intervals": h.intervals.iter().map(|iv| json!([iv.low / f, iv.high.map(|v| v / f)])).collect::<Vec<_>>(),
                 "weave_speed": h.weave_speed().map(|v| v / f),
                 "capsize_speed": h.capsize_speed().map(|v| v / f),

@@ -8,7 +8,7 @@ use crate::settling::Scope;
 use crate::sweep::{SpecError, Sweep};
 use rayon::prelude::*;
 use whipple_model::plausibility::{Kind, Kinds};
-use whipple_model::values::{Template, Violation};
+use whipple_model::values::{FormValues, Template, Violation};
 
 /// The grid: `x` across, `y` up.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -112,6 +112,16 @@ impl Map {
     /// The outcome at column `i`, row `j`.
     pub fn at(&self, i: usize, j: usize) -> &Outcome {
         &self.cells[j * self.grid.x.steps + i]
+    }
+
+    /// The values of the design of cell `k` (`j * x.steps + i`): the base's,
+    /// with the two parameters of the grid set.
+    pub fn values(&self, template: &Template, k: usize) -> FormValues {
+        let g = &self.grid;
+        let mut values = *template.base();
+        values.set(g.x.field, g.x.value(k % g.x.steps));
+        values.set(g.y.field, g.y.value(k / g.x.steps));
+        values
     }
 
     /// What is implausible about the design at column `i`, row `j` (empty

@@ -4,6 +4,7 @@
 use whipple_model::form::Form;
 use whipple_model::number::compact;
 use whipple_model::params::{ParameterError, ParameterSet};
+use whipple_model::units::Units;
 use whipple_model::values::{Field, Template};
 
 /// Most values along one axis of a map.
@@ -244,6 +245,12 @@ fn range<'a>(
     let low = number.finite(shape.ends.0, parts[0])?;
     let high = number.finite(shape.ends.1, parts[1])?;
     number.ordered(shape.ends.1, parts[1], low, high)?;
+    if template.form().angles().contains(&field.name()) {
+        let units = template.units();
+        for (part, found, v) in [(shape.ends.0, parts[0], low), (shape.ends.1, parts[1], high)] {
+            number.within_half_turn(part, found, v, units)?;
+        }
+    }
     Ok((Bounds { field, low, high }, parts, number))
 }
 
@@ -281,6 +288,31 @@ impl Numbers<'_> {
             .ok()
             .filter(|x| x.is_finite())
             .ok_or_else(|| self.error(part, found, "is not a finite number".into()))
+    }
+
+    /// An error unless the angle `v` is within half a turn either way, as
+    /// every angle of a parameter set is.
+    fn within_half_turn(
+        &self,
+        part: &'static str,
+        found: &str,
+        v: f64,
+        units: Units,
+    ) -> Result<(), SpecError> {
+        let half = units.half_turn();
+        if v.abs() <= half {
+            return Ok(());
+        }
+        Err(self.error(
+            part,
+            found,
+            format!(
+                "is beyond half a turn: angles are given from -{} to {} {}",
+                compact(half),
+                compact(half),
+                units.angle()
+            ),
+        ))
     }
 
     /// An error unless `low < high` (`found` is the text of `high`).

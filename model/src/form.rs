@@ -70,6 +70,16 @@ impl Form {
         }
     }
 
+    /// The fields that are angles: each from -180 to 180 degrees (-pi to
+    /// pi radians), in files, ranges and the fast path alike.
+    pub const fn angles(self) -> &'static [&'static str] {
+        match self {
+            Form::AppendixB => &["alpha_r", "lambda", "alpha_f"],
+            Form::Tensor => &["lambda"],
+            Form::Benchmark => &["lam"],
+        }
+    }
+
     pub(crate) fn knows(self, field: &str) -> bool {
         self.required().contains(&field) || self.optional().contains(&field)
     }

@@ -22,6 +22,10 @@ use std::sync::OnceLock;
 /// The speed of sound in air at 20 °C, m/s.
 pub const SPEED_OF_SOUND: f64 = 343.0;
 
+/// A part's radius of gyration beyond this many wheelbases means a mass
+/// far too small for its inertia (a rider's is under half of one).
+const GYRATION_WHEELBASES: f64 = 3.0;
+
 /// Metres per inch.
 const METRE_PER_INCH: f64 = 0.0254;
 
@@ -153,7 +157,7 @@ pub enum Issue {
         /// The units of the set.
         units: Units,
     },
-    /// A mass centre below the ground.
+    /// A mass centre on or below the ground.
     BelowGround {
         /// The field that sets the height.
         field: &'static str,
@@ -166,14 +170,20 @@ pub enum Issue {
         /// The units of the set.
         units: Units,
     },
-    /// A part with inertia but no mass.
+    /// A part with inertia but no mass, or too little for its inertia.
     InertiaWithoutMass {
-        /// The mass's field (its value is zero).
+        /// The mass's field.
         field: &'static str,
-        /// An inertia of the part that is not zero.
+        /// The mass.
+        value: f64,
+        /// The inertia of the part that is largest for its mass.
         inertia: &'static str,
         /// Its value.
-        value: f64,
+        inertia_value: f64,
+        /// The radius of gyration it gives (infinite for no mass), length units.
+        gyration: f64,
+        /// The units of the set.
+        units: Units,
     },
     /// Stable only faster than sound.
     FasterThanSound {
@@ -247,22 +257,39 @@ impl Issue {
                 field,
                 value,
                 format!("{plausible} (z is down in the benchmark form, heights are up otherwise)"),
-                format!(
-                    "a mass centre {} {} below the ground",
-                    compact(depth),
-                    length_unit(units)
-                ),
+                // `depth == 0.0`, not a pattern: -0.0 must match too.
+                match depth == 0.0 {
+                    true => "a mass centre on the ground".to_owned(),
+                    false => format!(
+                        "a mass centre {} {} below the ground",
+                        compact(depth),
+                        length_unit(units)
+                    ),
+                },
             ),
             Issue::InertiaWithoutMass {
                 field,
-                inertia,
                 value,
-            } => warning(
-                field,
-                0.0,
-                format!("{field} > 0 when {inertia} is not zero"),
-                format!("a body with inertia ({inertia} = {}) but no mass", compact(value)),
-            ),
+                inertia,
+                inertia_value,
+                gyration,
+                units,
+            } => {
+                let with = format!("{inertia} = {}", compact(inertia_value));
+                let message = match value == 0.0 {
+                    true => format!("a body with inertia ({with}) but no mass"),
+                    false => format!(
+                        "a body with almost no mass for its inertia ({with}: a radius of gyration of {} {}, \
+                         more than {GYRATION_WHEELBASES} wheelbases)",
+                        compact(gyration),
+                        length_unit(units)
+                    ),
+                };
+                let plausible = format!(
+                    "{field} > 0 when {inertia} is not zero, the radius of gyration under {GYRATION_WHEELBASES} wheelbases"
+                );
+                warning(field, value, plausible, message)
+            }
             Issue::FasterThanSound { value, units } => warning(
                 "stable speeds",
                 value,
@@ -283,8 +310,9 @@ struct Roles {
     tilt: Field,
     trail: Field,
     wheelbase: Field,
-    /// Each part's mass and inertias.
-    parts: ArrayVec<(Field, ArrayVec<Field, 4>), 4>,
+    /// Each part's mass and inertias, each inertia with the power of
+    /// length it carries beyond mass (2; 1 for a wheel's inertia over radius).
+    parts: ArrayVec<(Field, ArrayVec<(Field, i32), 4>), 4>,
     /// The fields that set the two mass centres' heights (the benchmark's
     /// `z`, down), with the condition of a plausible height.
     heights: [(Field, &'static str); 2],
@@ -343,7 +371,13 @@ fn resolve(form: Form) -> Roles {
         wheelbase: field(names[2]),
         parts: parts
             .iter()
-            .map(|(mass, inertias)| (field(mass), inertias.iter().map(|i| field(i)).collect()))
+            .map(|(mass, inertias)| {
+                let power = |i: &str| if i.contains("_over_a") { 1 } else { 2 };
+                (
+                    field(mass),
+                    inertias.iter().map(|i| (field(i), power(i))).collect(),
+                )
+            })
             .collect(),
         heights,
     }
@@ -391,15 +425,29 @@ pub fn issues(values: &FormValues, p: &Parameters) -> Issues {
             });
         }
     }
+    let limit = GYRATION_WHEELBASES * wheelbase;
     for (mass, inertias) in &r.parts {
-        if let Some(i) = inertias.iter().find(|i| values.get(**i) != 0.0) {
-            if values.get(*mass) == 0.0 {
-                out.push(Issue::InertiaWithoutMass {
-                    field: mass.name(),
-                    inertia: i.name(),
-                    value: values.get(*i),
-                });
-            }
+        let m = values.get(*mass);
+        // The radius of gyration of each inertia: sqrt(I/m), or (C/a)/m for
+        // a wheel's inertia over its radius (a wheel's is about its radius).
+        let gyration = |&(i, power): &(Field, i32)| {
+            let ratio = values.get(i).abs() / m;
+            (i, if power == 2 { ratio.sqrt() } else { ratio })
+        };
+        let worst = inertias
+            .iter()
+            .filter(|(i, _)| values.get(*i) != 0.0)
+            .map(gyration)
+            .max_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((i, k)) = worst.filter(|w| w.1 > limit) {
+            out.push(Issue::InertiaWithoutMass {
+                field: mass.name(),
+                value: m,
+                inertia: i.name(),
+                inertia_value: values.get(i),
+                gyration: k,
+                units,
+            });
         }
     }
     out

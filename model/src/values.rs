@@ -78,7 +78,7 @@ const GRAVITY: Rule = Rule::Positive("g", "gravitational acceleration");
 
 const APPENDIX_B_RULES: &[Rule] = &[
     GRAVITY,
-    Rule::Angle(&["alpha_r", "lambda", "alpha_f"]),
+    Rule::Angle(Form::AppendixB.angles()),
     Rule::NonNegative(&["m_r", "m_f"], "a mass"),
     Rule::NonNegative(&["R_yp", "R_zp", "F_yp", "F_zp"], "a principal inertia"),
     Rule::NonNegative(&["Cr_over_ar", "Cf_over_af"], "a wheel inertia over radius"),
@@ -89,7 +89,7 @@ const APPENDIX_B_RULES: &[Rule] = &[
 
 const TENSOR_RULES: &[Rule] = &[
     GRAVITY,
-    Rule::Angle(&["lambda"]),
+    Rule::Angle(Form::Tensor.angles()),
     Rule::NonNegative(&["m_r", "m_f"], "a mass"),
     Rule::NonNegative(&["R_yy", "R_zz", "F_yy", "F_zz", "C_r", "C_f"], "an inertia"),
     Rule::Positive("c_w", "the wheelbase"),
@@ -105,7 +105,7 @@ const TENSOR_RULES: &[Rule] = &[
 /// combined bodies, in the arithmetic.
 const BENCHMARK_RULES: &[Rule] = &[
     GRAVITY,
-    Rule::Angle(&["lam"]),
+    Rule::Angle(Form::Benchmark.angles()),
     Rule::NonNegative(&["mR", "mB", "mH", "mF"], "a mass"),
     Rule::NonNegative(
         &[

@@ -46,6 +46,13 @@ fn implausible_inputs_are_computed_with_a_warning_naming_the_parameter() {
         // Masses zero while inertias are not.
         (with(schwinn(), &[("m_r", 0.0), ("m_f", 0.0)]), &["m_r", "m_f"]),
         (with(bench(), &[("mB", 0.0)]), &["mB"]),
+        // A mass far too small for its inertia: R_yp = 100000 lbm in^2 with
+        // 1e-6 lbm is a radius of gyration of 5 miles.
+        (with(schwinn(), &[("m_r", 1e-6)]), &["m_r"]),
+        (
+            with(schwinn(), &[("m_f", 1e-6), ("F_yp", 0.0), ("F_zp", 0.0)]),
+            &["m_f"],
+        ),
     ];
     for (set, subjects) in cases {
         assert_eq!(warned(&set), *subjects, "{:?}", set.values);

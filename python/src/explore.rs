@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use whipple_explore::evaluate::{Metric, Summary};
 use whipple_explore::file::parameter_file;
 use whipple_explore::map::{Grid, Map, Options};
-use whipple_explore::optimize::{optimize as search, Objective, Speeds, MAX_PARAMETERS};
+use whipple_explore::optimize::{optimize as search, Admit, Objective, Speeds, MAX_PARAMETERS};
 use whipple_explore::sweep::{distinct, in_form_for, Bounds, Sweep};
 use whipple_model::params::ParameterSet;
 use whipple_model::units::Units;
@@ -68,10 +68,13 @@ fn metric(name: &str) -> Result<Metric, Error> {
 /// in the form's units. Returns `(values, x_values, y_values)` with
 /// `values[j, i]` the metric (`min-stable-speed`, `stable-width`, `weave`
 /// or `capsize`, in the bicycle's speed unit) at `x_values[i]`,
-/// `y_values[j]`; NaN where the design has none or cannot be analysed.
-/// Stable widths count speeds up to `max_speed` (default 50 mph, 20 m/s).
+/// `y_values[j]`; NaN where the design has none or cannot be analysed, and
+/// where it is implausible (a mass centre below the ground, a trail longer
+/// than the wheelbase...) unless `allow_implausible`, as the CLI's summary
+/// leaves those out. Stable widths count speeds up to `max_speed` (default
+/// 50 mph, 20 m/s).
 #[pyfunction]
-#[pyo3(signature = (bicycle, x, y, metric = "min-stable-speed", max_speed = None))]
+#[pyo3(signature = (bicycle, x, y, metric = "min-stable-speed", max_speed = None, allow_implausible = false))]
 #[allow(clippy::type_complexity)]
 pub fn explore<'py>(
     py: Python<'py>,
@@ -80,6 +83,7 @@ pub fn explore<'py>(
     y: (String, f64, f64, usize),
     metric: &str,
     max_speed: Option<f64>,
+    allow_implausible: bool,
 ) -> PyResult<(
     Bound<'py, PyArray2<f64>>,
     Bound<'py, PyArray1<f64>>,
@@ -98,8 +102,10 @@ pub fn explore<'py>(
     let map = py.detach(|| Map::compute(&template, grid, options, &|| ()));
     let factor = units.table_speed_factor();
     let value = |k: usize| match &map.cells[k] {
-        Ok(s) => metric.value(s).map_or(f64::NAN, |v| v / factor),
-        Err(_) => f64::NAN,
+        Ok(s) if allow_implausible || s.implausible.is_empty() => {
+            metric.value(s).map_or(f64::NAN, |v| v / factor)
+        }
+        _ => f64::NAN,
     };
     let (nx, ny) = (grid.x.steps, grid.y.steps);
     let values = Array2::from_shape_fn((ny, nx), |(j, i)| value(j * nx + i));
@@ -127,6 +133,9 @@ pub struct Optimum {
     capsize_speed: Option<f64>,
     /// How many designs the search analysed.
     evaluated: usize,
+    /// What is implausible about it, as the CLI words it (empty unless
+    /// `allow_implausible`).
+    warnings: Vec<String>,
     /// The design as a parameter file (TOML) the CLI and `Bicycle.from_file` read.
     parameter_file: String,
 }
@@ -145,9 +154,11 @@ impl Optimum {
 /// high)` (the form's units, at most 10); `objective` is
 /// `min-stable-speed` (the lowest speed from which it stays stable over at
 /// least `min_width`, default 1 mph or m/s) or `max-stable-width` (the widest
-/// stable speeds up to `max_speed`). Raises `ValueError` when no design counts.
+/// stable speeds up to `max_speed`). Implausible designs do not count
+/// unless `allow_implausible` (the optimum then carries its `warnings`).
+/// Raises `ValueError` when no design counts.
 #[pyfunction]
-#[pyo3(signature = (bicycle, vary, objective = "min-stable-speed", max_speed = None, min_width = None))]
+#[pyo3(signature = (bicycle, vary, objective = "min-stable-speed", max_speed = None, min_width = None, allow_implausible = false))]
 pub fn optimize(
     py: Python<'_>,
     bicycle: PyRef<'_, Bicycle>,
@@ -155,6 +166,7 @@ pub fn optimize(
     objective: &str,
     max_speed: Option<f64>,
     min_width: Option<f64>,
+    allow_implausible: bool,
 ) -> PyResult<Optimum> {
     if vary.len() > MAX_PARAMETERS || vary.is_empty() {
         return Err(Error::Argument(format!(
@@ -184,25 +196,39 @@ pub fn optimize(
     let fields: Vec<_> = bounds.iter().map(|b| b.field).collect();
     distinct("vary", &fields).map_err(Error::from)?;
     let factor = units.table_speed_factor();
+    let given_width = min_width.is_some();
     let min_width = min_width.unwrap_or(1.0);
     if !(min_width.is_finite() && min_width >= 0.0) {
         return Err(
             Error::Argument(format!("min_width {min_width}: not a finite speed of at least 0")).into(),
         );
     }
+    if given_width && objective != Objective::MinStableSpeed {
+        return Err(Error::Argument(format!(
+            "min_width: objective {} does not count bands; min_width goes with min-stable-speed",
+            objective.name()
+        ))
+        .into());
+    }
+    let admit = match allow_implausible {
+        true => Admit::Any,
+        false => Admit::Plausible,
+    };
     let speeds = Speeds {
         width_limit: width_limit(max_speed, units)?,
         min_width: min_width * factor,
         scope: None,
     };
-    let found = py.detach(|| search(&template, &bounds, objective, speeds));
+    let found = py.detach(|| search(&template, &bounds, objective, speeds, admit));
     let best = found.map_err(|why| {
         Error::Argument(format!(
-            "no design within the bounds counts for {}: {} designs analysed, {} stable at some speed, {} blank",
+            "no design within the bounds counts for {}: {} designs analysed, {} stable at some speed, {} blank, \
+             {} implausible (allow_implausible admits them)",
             objective.name(),
             why.evaluated,
             why.stable,
-            why.blank
+            why.blank,
+            why.implausible
         ))
     })?;
     let Summary {
@@ -212,11 +238,14 @@ pub fn optimize(
         capsize,
         ..
     } = best.summary;
-    let comments = vec![format!(
+    let warnings: Vec<String> = best.issues.iter().map(|i| i.warning().to_string()).collect();
+    let comments: Vec<String> = std::iter::once(format!(
         "whipple optimize (Python): {}, objective {}",
         bicycle.source.name,
         objective.name()
-    )];
+    ))
+    .chain(warnings.iter().map(|w| format!("warning: {w}")))
+    .collect();
     Ok(Optimum {
         values: bounds
             .iter()
@@ -227,6 +256,7 @@ pub fn optimize(
         weave_speed: weave.map(|v| v / factor),
         capsize_speed: capsize.map(|v| v / factor),
         evaluated: best.evaluated,
+        warnings,
         parameter_file: parameter_file(&set, &best.values, &fields, &comments),
     })
 }

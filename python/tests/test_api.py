@@ -152,3 +152,24 @@ def test_plot_eigenvalues_draws_the_band_and_crossings():
     assert len(ax.patches) == 1  # the stable band
     verticals = [line for line in ax.lines if len(set(line.get_xdata())) == 1]
     assert sorted(round(line.get_xdata()[0], 6) for line in verticals) == [4.292383, 6.024262]
+
+
+def test_optimize_and_explore_leave_implausible_designs_out_unless_admitted():
+    b = whipple.Bicycle.from_preset("schwinn-varsity")
+    # A front frame with inertia and no mass scores best; it does not count unless admitted.
+    admitted = whipple.optimize(b, vary={"m_f": (0.0, 100.0)}, allow_implausible=True)
+    assert admitted.values["m_f"] == 0.0
+    assert any("m_f = 0: a body with inertia" in w for w in admitted.warnings)
+    assert "# warning: m_f = 0" in admitted.parameter_file
+    best = whipple.optimize(b, vary={"m_f": (0.0, 100.0)})
+    assert best.values["m_f"] > 0.0 and best.warnings == []
+    assert best.lowest_stable_speed > admitted.lowest_stable_speed
+    # Mass centres on or below the ground (h_r <= 0) are NaN unless admitted.
+    values, xs, _ = whipple.explore(b, x=("h_r", -100.0, 100.0, 5), y=("c_f", 0.0, 1.0, 2))
+    every, _, _ = whipple.explore(b, x=("h_r", -100.0, 100.0, 5), y=("c_f", 0.0, 1.0, 2), allow_implausible=True)
+    assert np.isnan(values[:, xs <= 0]).all() and not np.isnan(every[:, xs <= 0]).all()
+    assert np.array_equal(values[:, xs > 0], every[:, xs > 0], equal_nan=True)
+    with pytest.raises(ValueError, match="min_width"):
+        whipple.optimize(b, vary={"c_f": (0.0, 1.0)}, objective="max-stable-width", min_width=2.0)
+    with pytest.raises(ValueError, match="beyond half a turn"):
+        whipple.explore(b, x=("lambda", 80.0, 1000.0, 5), y=("c_f", 0.0, 1.0, 2))

@@ -151,6 +151,7 @@ class Optimum:
     weave_speed: Optional[float]
     capsize_speed: Optional[float]
     evaluated: int
+    warnings: list[str]
     parameter_file: str
 
 class DiffReport:
@@ -172,8 +173,10 @@ def explore(
     y: tuple[str, float, float, int],
     metric: str = "min-stable-speed",
     max_speed: Optional[float] = None,
+    allow_implausible: bool = False,
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-    """A stability map: (values[j, i], x values, y values); NaN where a design has none."""
+    """A stability map: (values[j, i], x values, y values); NaN where a design has none
+    or is implausible (unless allow_implausible)."""
 
 def optimize(
     bicycle: Bicycle,
@@ -181,8 +184,9 @@ def optimize(
     objective: str = "min-stable-speed",
     max_speed: Optional[float] = None,
     min_width: Optional[float] = None,
+    allow_implausible: bool = False,
 ) -> Optimum:
-    """The best design within bounds."""
+    """The best design within bounds (plausible designs only, unless allow_implausible)."""
 
 def derive(variant: str = "basic") -> dict[str, Any]:
     """The derivation's equations as strings (``whipple derive --format json``)."""

@@ -128,6 +128,12 @@ pub async fn map(Body(req): Body<MapRequest>) -> Result<Json<Value>, ApiError> {
         .iter()
         .map(|c| c.as_ref().ok().and_then(|s| metric.value(s)).map(|v| v / factor))
         .collect();
+    // What is implausible about each design, by kind (empty for a plausible or blank one).
+    let implausible: Vec<Vec<&str>> = map
+        .cells
+        .iter()
+        .map(|c| c.as_ref().map_or(Vec::new(), |s| s.implausible.iter().map(|k| k.name()).collect()))
+        .collect();
     let axis = |s: &Sweep| json!({ "parameter": s.field.name(), "values": (0..s.steps).map(|i| s.value(i)).collect::<Vec<_>>() });
     let tally = map.tally();
     Ok(Json(json!({
@@ -140,7 +146,8 @@ pub async fn map(Body(req): Body<MapRequest>) -> Result<Json<Value>, ApiError> {
         "x": axis(&grid.x),
         "y": axis(&grid.y),
         "values": values,
-        "tally": { "stable": tally.stable, "never_stable": tally.never_stable, "blank": map.cells.len() - tally.stable - tally.never_stable },
+        "implausible": implausible,
+        "tally": { "stable": tally.stable, "never_stable": tally.never_stable, "blank": map.cells.len() - tally.stable - tally.never_stable, "implausible": tally.implausible },
     })))
 }
 

@@ -46,12 +46,12 @@ pub struct UncertaintyArgs {
     /// Linear (exact sensitivities) or Monte Carlo.
     #[arg(long, value_enum, default_value_t = Method::Linear)]
     method: Method,
-    /// Monte Carlo samples.
-    #[arg(long, default_value_t = 100_000)]
-    samples: usize,
-    /// Monte Carlo seed.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
+    /// Monte Carlo samples (default 100000). Only with --method monte-carlo.
+    #[arg(long)]
+    samples: Option<usize>,
+    /// Monte Carlo seed (default 1). Only with --method monte-carlo.
+    #[arg(long)]
+    seed: Option<u64>,
     /// A standard deviation, in the parameter's own units (repeatable;
     /// wins over the file's).
     #[arg(long, value_name = "NAME=VALUE", value_parser = parse_sigma, allow_hyphen_values = true)]
@@ -103,6 +103,19 @@ fn bad(e: impl std::fmt::Display) -> (u8, CliError) {
 
 /// Runs the command; an error comes with its exit status.
 pub fn run(args: &UncertaintyArgs) -> Result<(), (u8, CliError)> {
+    // An option that does nothing is refused, not ignored.
+    let sampling = [
+        ("--samples", args.samples.is_some()),
+        ("--seed", args.seed.is_some()),
+    ];
+    if let (Method::Linear, Some((option, _))) = (args.method, sampling.iter().find(|o| o.1)) {
+        return Err((
+            BAD_INPUT,
+            CliError::Usage(format!(
+                "{option}: the linear method does not sample; it goes with --method monte-carlo"
+            )),
+        ));
+    }
     let source =
         Source::load(args.preset.as_deref(), args.params.as_deref()).map_err(|e| (BAD_INPUT, e.into()))?;
     let template = source.set.template().map_err(bad)?;
@@ -125,7 +138,10 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), (u8, CliError)> {
     };
     let result = match args.method {
         Method::Linear => linear(&template, &u, at_speed),
-        Method::MonteCarlo => monte_carlo(&template, &u, at_speed, args.samples, args.seed).map_err(bad)?,
+        Method::MonteCarlo => {
+            let (samples, seed) = (args.samples.unwrap_or(100_000), args.seed.unwrap_or(1));
+            monte_carlo(&template, &u, at_speed, samples, seed).map_err(bad)?
+        }
     };
     let p = result.map_err(|e| (1, CliError::Input(format!("{}: {e}", source.name))))?;
     let warnings = source.conversion.warnings.clone();

@@ -395,11 +395,12 @@ fn a_map_of_lean_feedback_gains_settles_within_its_scope() {
     let table = std::fs::read_to_string(&csv).unwrap();
     let lines: Vec<&str> = table.lines().collect();
     assert_eq!(lines.len(), 1 + 225);
-    assert!(lines[0].ends_with(",stable_intervals_m/s,time_to_half_s,max_real_part_per_s,reason"));
+    assert!(lines[0].ends_with(",stable_intervals_m/s,time_to_half_s,max_real_part_per_s,reason,warnings"));
     let (mut settled, mut unsettled) = (0, 0);
     for l in &lines[1..] {
         let f: Vec<&str> = l.split(',').collect();
-        assert_eq!(f.len(), 11, "{l}");
+        // The benchmark with lean feedback is plausible: no warnings.
+        assert_eq!((f.len(), f[11]), (12, ""), "{l}");
         let real: f64 = f[9].parse().unwrap();
         // A time exactly where the largest real part is negative and the
         // design is stable at 3 m/s by its exact intervals.
@@ -549,4 +550,173 @@ fn the_quickest_settling_gains_over_a_range_read_back() {
     let t: f64 = row.split(',').nth(8).unwrap().parse().unwrap();
     assert!((t - half).abs() <= 1e-4 * half, "{t} vs {half}\n{row}");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The Schwinn Varsity as a file, with `extra` lines after its values.
+fn schwinn_file(dir: &std::path::Path, name: &str, extra: &str) -> PathBuf {
+    let file = dir.join(name);
+    let values = "units = \"thesis\"\nform = \"appendix-b\"\nm_r = 200\nl_r = 20\nh_r = 50\nR_yp = 100000\n\
+                  R_zp = 20000\nalpha_r = 60\nc_w = 41\nc_f = 1\nlambda = 15\nm_f = 10\nd = 2\nu = 30\nF_yp = 50\n\
+                  F_zp = 2000\nalpha_f = 45\nCr_over_ar = 50\nCf_over_af = 50\n";
+    std::fs::write(&file, format!("{values}{extra}")).unwrap();
+    file
+}
+
+/// `compare` warns as `stability` does and cross-checks against eigenvalues
+/// as it does: a steer spring of -1e30 is stable only faster than sound, and
+/// the eigenvalues there disagree with the criteria.
+#[test]
+fn compare_warns_and_cross_checks_as_stability_does() {
+    let dir = scratch("compare-checks");
+    let file = schwinn_file(&dir, "kpsi.toml", "k_psi = -1e30\n");
+    let out = whipple(&["compare", "schwinn-varsity", file.to_str().unwrap()]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("stable only faster than sound"), "{err}");
+    assert!(err.contains("kpsi.toml: internal cross-check failed"), "{err}");
+    let stability = whipple(&["stability", "--params", file.to_str().unwrap()]);
+    assert_eq!(stability.status.code(), Some(1));
+    // The table is still printed, and the JSON says which bicycle disagrees.
+    let out = whipple(&["compare", "benchmark", file.to_str().unwrap(), "--format", "json"]);
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["bicycles"][0]["eigenvalues_agree"], true);
+    assert_eq!(json["bicycles"][1]["eigenvalues_agree"], false);
+    assert_eq!(json["bicycles"][1]["warnings"][0]["subject"], "stable speeds");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A map counts its implausible designs by kind and leaves them out of the
+/// metric's range unless admitted; the CSV words them in its last column.
+#[test]
+fn explore_counts_implausible_designs_and_leaves_them_out_of_the_best() {
+    // h_r <= 0 in 3 of 5 columns; a trail of 2.4 wheelbases in 1 of 2 rows.
+    let map = [
+        "explore",
+        "--preset",
+        "schwinn-varsity",
+        "--x",
+        "h_r=-100:100:5",
+        "--y",
+        "c_f=1:98.4:2",
+    ];
+    let report = ok(&map);
+    assert!(
+        report.contains("implausible: 8 (left out of the range below; --allow-implausible admits them)\n"),
+        "{report}"
+    );
+    assert!(
+        report.contains("  5 long-trail, e.g. c_f = 98.4: the trail is as long as the wheelbase or longer"),
+        "{report}"
+    );
+    assert!(
+        report.contains("  6 below-ground, e.g. h_r = -100: a mass centre 100 in below the ground"),
+        "{report}"
+    );
+    // The lowest stable speed among plausible designs is the base design's
+    // (a mass centre on the ground is stable slower).
+    assert!(
+        report.contains("min-stable-speed: from 8.4674 mph (at h_r = 50, c_f = 1) to 8.8907 mph"),
+        "{report}"
+    );
+    let admitted = ok(&[&map[..], &["--allow-implausible"]].concat());
+    assert!(
+        admitted.contains("implausible: 8 (admitted by --allow-implausible)"),
+        "{admitted}"
+    );
+    assert!(
+        admitted.contains("min-stable-speed: from 6.1312 mph (at h_r = 0, c_f = 1)"),
+        "{admitted}"
+    );
+    let csv = ok(&[&map[..], &["--csv", "-"]].concat());
+    let mut lines = csv.lines();
+    assert!(lines.next().unwrap().ends_with(",reason,warnings"));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 10);
+    assert!(
+        rows[0].starts_with("-100,1,") && rows[0].contains(",\"h_r = -100: a mass centre 100 in below"),
+        "{}",
+        rows[0]
+    );
+    assert!(
+        rows[3].starts_with("50,1,") && rows[3].ends_with(','),
+        "{}",
+        rows[3]
+    );
+    // The steering axis is an angle: a range beyond half a turn is refused.
+    let err = usage(&[
+        "explore",
+        "--preset",
+        "schwinn-varsity",
+        "--x",
+        "lambda=80:1000:20",
+        "--y",
+        "c_f=0:2:3",
+    ]);
+    assert!(
+        err.contains("TO \"1000\" is beyond half a turn: angles are given from -180 to 180 degrees"),
+        "{err}"
+    );
+}
+
+/// `optimize` skips implausible designs unless admitted, and the optimum
+/// then carries its warnings in the parameter file and on stderr.
+#[test]
+fn optimize_skips_implausible_designs_unless_admitted() {
+    let vary = [
+        "optimize",
+        "--preset",
+        "schwinn-varsity",
+        "--vary",
+        "h_r=-100:100",
+        "--vary",
+        "m_r=0:300",
+        "--objective",
+        "min-stable-speed",
+    ];
+    let value = |text: &str, key: &str| -> f64 {
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(&format!("{key} = ")))
+            .unwrap();
+        line.split(" = ").nth(1).unwrap().parse().unwrap()
+    };
+    let best = ok(&vary);
+    assert!(value(&best, "h_r") > 0.0 && value(&best, "m_r") > 1.0, "{best}");
+    assert!(!best.contains("# warning"), "{best}");
+    let out = whipple(&[&vary[..], &["--allow-implausible"]].concat());
+    let (text, err) = (
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    );
+    assert!(value(&text, "h_r") < 0.0, "{text}");
+    assert!(text.contains("\n# warning: h_r = "), "{text}");
+    assert!(
+        err.contains("below the ground (plausible: h_r > 0")
+            && err.contains("admitted by --allow-implausible"),
+        "{err}"
+    );
+    let massless = ok(&[
+        "optimize",
+        "--preset",
+        "schwinn-varsity",
+        "--vary",
+        "m_f=0:100",
+        "--objective",
+        "min-stable-speed",
+    ]);
+    assert!(value(&massless, "m_f") > 0.0, "{massless}");
+    let none = fails(&[
+        "optimize",
+        "--preset",
+        "schwinn-varsity",
+        "--vary",
+        "h_r=-100:-1",
+        "--objective",
+        "min-stable-speed",
+    ]);
+    assert!(
+        none.contains("no plausible design with h_r in [-100, -1]")
+            && none.contains("--allow-implausible admits them"),
+        "{none}"
+    );
 }

@@ -132,7 +132,10 @@ pub async fn map(Body(req): Body<MapRequest>) -> Result<Json<Value>, ApiError> {
     let implausible: Vec<Vec<&str>> = map
         .cells
         .iter()
-        .map(|c| c.as_ref().map_or(Vec::new(), |s| s.implausible.iter().map(|k| k.name()).collect()))
+        .map(|c| {
+            c.as_ref()
+                .map_or(Vec::new(), |s| s.implausible.iter().map(|k| k.name()).collect())
+        })
         .collect();
     let axis = |s: &Sweep| json!({ "parameter": s.field.name(), "values": (0..s.steps).map(|i| s.value(i)).collect::<Vec<_>>() });
     let tally = map.tally();

@@ -312,11 +312,23 @@ async fn the_map_is_the_explore_kernels() {
     // ... and every design of it is marked and counted.
     let cells = got["implausible"].as_array().unwrap();
     assert_eq!(cells.len(), got["values"].as_array().unwrap().len());
-    assert!(cells.iter().all(|c| c.as_array().unwrap().contains(&json!("long-trail"))), "{got}");
+    assert!(
+        cells
+            .iter()
+            .all(|c| c.as_array().unwrap().contains(&json!("long-trail"))),
+        "{got}"
+    );
     assert_eq!(got["tally"]["implausible"], json!(cells.len()));
     // A plausible map marks none.
     let (_, plain) = post("/api/map", &json!({ "design": design, "x": "d=-1:1:3", "y": y })).await;
-    assert!(plain["implausible"].as_array().unwrap().iter().all(|c| c == &json!([])), "{plain}");
+    assert!(
+        plain["implausible"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|c| c == &json!([])),
+        "{plain}"
+    );
     assert_eq!(plain["tally"]["implausible"], json!(0));
 }
 

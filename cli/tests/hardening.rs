@@ -307,7 +307,8 @@ fn ignored_and_replaced_values_are_reported_on_stderr_and_in_json() {
 #[test]
 fn implausible_input_is_computed_with_warnings_on_stderr_and_in_json() {
     let d = Dir::new("warnings");
-    let f = d.file("tilt.toml", &benchmark_toml(&[("lam", "90.0")], ""));
+    // 2 (degrees, typed into an SI file) is 114.6 degrees from the vertical.
+    let f = d.file("tilt.toml", &benchmark_toml(&[("lam", "2.0")], ""));
     for cmd in ["stability", "canonical"] {
         let r = run(&[cmd, "--params", &f, "--format", "json"]);
         let v: serde_json::Value =
@@ -318,11 +319,21 @@ fn implausible_input_is_computed_with_warnings_on_stderr_and_in_json() {
         assert!(w["plausible"].as_str().unwrap().contains("1.5708"));
         assert!(
             r.stderr
-                .starts_with(&format!("whipple: warning: {f}:17:1: lam = 90:")),
+                .starts_with(&format!("whipple: warning: {f}:17:1: lam = 2:")),
             "{}",
             r.stderr
         );
     }
+    // 90 is beyond half a turn in radians: refused, with the same hint.
+    let f = d.file("ninety.toml", &benchmark_toml(&[("lam", "90.0")], ""));
+    let r = run(&["stability", "--params", &f]);
+    assert!(!r.status.success() && r.stdout.is_empty());
+    assert!(
+        r.stderr.contains("field lam: 90 radians is beyond half a turn")
+            && r.stderr.contains("SI files take radians"),
+        "{}",
+        r.stderr
+    );
 }
 
 #[test]

@@ -276,13 +276,21 @@ impl Issue {
                 units,
             } => {
                 let with = format!("{inertia} = {}", compact(inertia_value));
+                // A mass of 1e-308 makes the radius overflow: no number is printed then.
+                let radius = match gyration.is_finite() {
+                    true => format!(
+                        "a radius of gyration of {} {}",
+                        compact(gyration),
+                        length_unit(units)
+                    ),
+                    false => "a radius of gyration beyond floating point".to_owned(),
+                };
                 let message = match value == 0.0 {
                     true => format!("a body with inertia ({with}) but no mass"),
                     false => format!(
-                        "a body with almost no mass for its inertia ({with}: a radius of gyration of {} {}, \
-                         more than {GYRATION_WHEELBASES} wheelbases)",
-                        compact(gyration),
-                        length_unit(units)
+                        "a body with almost no mass for its inertia ({with} with {field} = {}: {radius}, more \
+                         than {GYRATION_WHEELBASES} wheelbases)",
+                        compact(value)
                     ),
                 };
                 let plausible = format!(
@@ -438,7 +446,11 @@ pub fn issues(values: &FormValues, p: &Parameters) -> Issues {
             .iter()
             .filter(|(i, _)| values.get(*i) != 0.0)
             .map(gyration)
-            .max_by(|a, b| a.1.total_cmp(&b.1));
+            // The largest, the first of equals (every one is infinite without mass).
+            .fold(None, |best: Option<(Field, f64)>, x| match best {
+                Some(b) if b.1 >= x.1 => Some(b),
+                _ => Some(x),
+            });
         if let Some((i, k)) = worst.filter(|w| w.1 > limit) {
             out.push(Issue::InertiaWithoutMass {
                 field: mass.name(),

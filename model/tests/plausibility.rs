@@ -68,6 +68,30 @@ fn implausible_inputs_are_computed_with_a_warning_naming_the_parameter() {
     );
 }
 
+/// A mass so small that the radius of gyration overflows is warned about
+/// without printing a number that is not finite.
+#[test]
+fn a_vanishing_mass_is_warned_about_in_finite_words() {
+    let set = with(
+        preset("schwinn-varsity").unwrap().set,
+        &[("m_r", 2.2250738585072014e-308)],
+    );
+    let w = &set.convert().unwrap().warnings[0];
+    assert_eq!(w.subject, "m_r");
+    assert!(
+        w.to_string().contains("beyond floating point") && !w.to_string().contains("inf"),
+        "{w}"
+    );
+    let gone = with(preset("schwinn-varsity").unwrap().set, &[("m_r", 0.0)]);
+    let w = &gone.convert().unwrap().warnings[0];
+    // The first inertia of the part names it, when there is no mass at all.
+    assert!(
+        w.to_string()
+            .contains("a body with inertia (R_yp = 100000) but no mass"),
+        "{w}"
+    );
+}
+
 /// Angles are refused beyond half a turn either way, in every form and in
 /// every angle of a form, so that 359.6 degrees is not "past horizontal".
 #[test]

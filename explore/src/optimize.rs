@@ -201,7 +201,7 @@ pub fn optimize(
                 .filter(|a| matches!(a.1, Assessment::Implausible(_)))
                 .count(),
             first_implausible: assessed.iter().find_map(|a| match a.1 {
-                Assessment::Implausible(i) => Some(i),
+                Assessment::Implausible(i) => Some(Box::new(i)),
                 _ => None,
             }),
         });
@@ -374,7 +374,7 @@ enum Assessment {
 }
 
 /// Why the search found no design: what its grid saw.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct NotFound {
     /// How many designs it analysed.
     pub evaluated: usize,
@@ -388,8 +388,8 @@ pub struct NotFound {
     pub stable: usize,
     /// How many of the grid's were implausible and not admitted.
     pub implausible: usize,
-    /// The first of them's first issue.
-    pub first_implausible: Option<Issue>,
+    /// The first of them's first issue (boxed: it is rare, and large).
+    pub first_implausible: Option<Box<Issue>>,
 }
 
 /// A point of the search and its score.

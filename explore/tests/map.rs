@@ -121,13 +121,13 @@ fn csv_has_one_row_per_cell_with_the_exact_intervals() {
 #[test]
 fn implausible_designs_are_marked_counted_and_warned_about_in_the_csv() {
     let (_, t) = schwinn();
-    // h_r below zero in 2 of 5 columns; c_f = 98.4 (2.4 times c_w = 41) in 1 of 2 rows.
+    // h_r on or below zero in 3 of 5 columns; c_f = 98.4 (2.4 times c_w = 41) in 1 of 2 rows.
     let m = map(&t, "h_r=-100:100:5", "c_f=0:98.4:2", true);
     let tally = m.tally();
-    assert_eq!(tally.implausible, 2 * 2 + 3);
+    assert_eq!(tally.implausible, 3 * 2 + 2);
     assert_eq!(
         tally.implausible_by_kind,
-        [(Kind::LongTrail, 5), (Kind::BelowGround, 4)]
+        [(Kind::LongTrail, 5), (Kind::BelowGround, 6)]
     );
     assert!(m.implausible(0, 0).contains(Kind::BelowGround));
     assert!(!m.implausible(4, 0).contains(Kind::BelowGround) && m.implausible(4, 0).is_empty());

@@ -334,10 +334,7 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
     let computed = start.elapsed();
     let base = (template.base().get(x.field), template.base().get(y.field));
     let described = format!("{} over {} and {}", source.name, x.field.name(), y.field.name());
-    let admit = match args.allow_implausible {
-        true => Admit::Any,
-        false => Admit::Plausible,
-    };
+    let admit = Admit::allowing_implausible(args.allow_implausible);
     let mut report = summary(
         &source,
         &template,
@@ -602,10 +599,7 @@ pub fn optimize_cmd(args: OptimizeArgs) -> Result<(), CliError> {
             objective.name()
         )));
     }
-    let admit = match args.allow_implausible {
-        true => Admit::Any,
-        false => Admit::Plausible,
-    };
+    let admit = Admit::allowing_implausible(args.allow_implausible);
     let what = format!("--objective {}", objective.name());
     let scope = args.scope.scope(units, objective.needs_scope(), &what)?;
     let speeds = Speeds {

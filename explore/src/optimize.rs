@@ -123,6 +123,16 @@ pub enum Admit {
     Any,
 }
 
+impl Admit {
+    /// [`Admit::Any`] when implausible designs are allowed, else [`Admit::Plausible`].
+    pub fn allowing_implausible(allow: bool) -> Admit {
+        match allow {
+            true => Admit::Any,
+            false => Admit::Plausible,
+        }
+    }
+}
+
 /// The best design found.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Optimum {

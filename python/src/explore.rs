@@ -210,10 +210,7 @@ pub fn optimize(
         ))
         .into());
     }
-    let admit = match allow_implausible {
-        true => Admit::Any,
-        false => Admit::Plausible,
-    };
+    let admit = Admit::allowing_implausible(allow_implausible);
     let speeds = Speeds {
         width_limit: width_limit(max_speed, units)?,
         min_width: min_width * factor,

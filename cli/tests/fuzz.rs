@@ -773,8 +773,12 @@ fn command_line(rng: &mut Rng, dir: &Path, index: usize, file: &str, model: &str
     // Half the cases are clean (each option's first, valid value, and the
     // options that exclude each other not together), to reach the reports.
     let clean = rng.chance(50);
-    let excluded =
-        |o: &str| clean && matches!(o, "--from" | "--to" | "--step" | "--over") && name != "stability";
+    // (`--samples` and `--seed` are refused with the linear method.)
+    let excluded = |o: &str| {
+        clean
+            && (matches!(o, "--from" | "--to" | "--step" | "--over") && name != "stability"
+                || matches!(o, "--samples" | "--seed") && name == "uncertainty")
+    };
     for (option, usual) in &options {
         // Required options (clap's or the command's): nearly always given.
         let required = matches!(

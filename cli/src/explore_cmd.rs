@@ -354,12 +354,29 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
     let factor = units.table_speed_factor();
     let options = Options {
         width_limit: limit,
-        csv_speed_factor: args.csv.as_ref().map(|_| factor),
         scope,
     };
+    // The CSV is checked before the map is computed, and its rows go to
+    // their file as they are computed, never held whole.
+    let mut table = match &args.csv {
+        Some(path) => {
+            let head = csv::header(&grid, units.table_speed());
+            Some(output::stage(&Output {
+                option: "--csv",
+                path,
+                marker: csv::MARKER,
+                extensions: &["csv"],
+                content: &[head.as_bytes()],
+            })?)
+        }
+        None => None,
+    };
     let start = Instant::now();
-    let map = with_progress(grid.y.steps as u64, |tick| {
-        Map::compute(&template, grid, options, tick)
+    let map = with_progress(grid.y.steps as u64, |tick| match &mut table {
+        Some(t) => Map::compute_with_csv(&template, grid, options, tick, (factor, &mut |row: &str| {
+            t.push(row.as_bytes())
+        })),
+        None => Map::compute(&template, grid, options, tick),
     });
     let computed = start.elapsed();
     let base = (template.base().get(x.field), template.base().get(y.field));
@@ -382,35 +399,24 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
         }
         None => None,
     };
-    let table = args
-        .csv
-        .as_ref()
-        .map(|_| csv::parts(&map, units.table_speed()).expect("rows were computed"));
     let image_pieces: Vec<&[u8]> = image.iter().map(Vec::as_slice).collect();
-    // The CSV's rows are written as the map keeps them, not joined first.
-    let table_pieces: Vec<&[u8]> = table
-        .iter()
-        .flat_map(|(head, rows)| std::iter::once(head.as_bytes()).chain(rows.iter().map(|r| r.as_bytes())))
-        .collect();
     let image_extension = [format.extension()];
-    let mut outputs: Vec<Output> = Vec::new();
-    for (option, path, extension, content) in [
-        ("-o", &args.output, &image_extension[..], &image_pieces),
-        ("--csv", &args.csv, &["csv"][..], &table_pieces),
-    ] {
-        if let Some(path) = path {
-            outputs.push(Output {
-                option,
-                path,
-                marker: csv::MARKER,
-                extensions: extension,
-                content,
-            });
+    let outputs: Vec<Output> = args
+        .output
+        .iter()
+        .map(|path| Output {
+            option: "-o",
+            path,
+            marker: csv::MARKER,
+            extensions: &image_extension,
+            content: &image_pieces,
+        })
+        .collect();
+    let stdout_taken = output::write_all_staged(&outputs, table.into_iter().collect())?;
+    for path in [&args.output, &args.csv].into_iter().flatten() {
+        if !output::is_stdout(path) {
+            report += &format!("wrote {}\n", path.display());
         }
-    }
-    let stdout_taken = output::write_all(&outputs)?;
-    for o in outputs.iter().filter(|o| !output::is_stdout(o.path)) {
-        report += &format!("wrote {}\n", o.path.display());
     }
     if args.output.is_none() && args.csv.is_none() {
         report += "(give -o FILE.png to draw the map, --csv FILE for every design)\n";

@@ -12,7 +12,7 @@ use crate::CliError;
 use std::io::{ErrorKind, Write};
 use std::path::Path;
 use std::sync::OnceLock;
-use whipple_model::output::Replace;
+use whipple_model::output::{Replace, Staged};
 
 /// The file name that stands for standard output (`-o -`, `--csv -`).
 pub const STDOUT: &str = "-";
@@ -54,16 +54,42 @@ pub use whipple_model::output::Output;
 /// (at most one) goes to stdout, after the files: whether one did, so that
 /// the report goes to stderr instead ([`report`]).
 pub fn write_all(outputs: &[Output]) -> Result<bool, CliError> {
-    let piped: Vec<&Output> = outputs.iter().filter(|o| is_stdout(o.path)).collect();
+    write_all_staged(outputs, Vec::new())
+}
+
+/// Begins a table that is written while it is computed
+/// ([`whipple_model::output::Staged`]): checked now, put in place by
+/// [`write_all_staged`]; for stdout (`-`) it waits in a scratch file.
+pub fn stage(output: &Output) -> Result<Staged, CliError> {
+    match is_stdout(output.path) {
+        true => Staged::scratch(output),
+        false => Staged::begin(output, replace()),
+    }
+    .map_err(|e| CliError::Input(e.to_string()))
+}
+
+/// [`write_all`] with tables already `staged` ([`stage`]): every file put
+/// in place or none, then whatever goes to stdout; whether stdout was taken.
+pub fn write_all_staged(outputs: &[Output], staged: Vec<Staged>) -> Result<bool, CliError> {
+    let (scratch, staged): (Vec<Staged>, Vec<Staged>) = staged.into_iter().partition(Staged::is_scratch);
+    let piped: Vec<&str> = scratch
+        .iter()
+        .map(Staged::option)
+        .chain(outputs.iter().filter(|o| is_stdout(o.path)).map(|o| o.option))
+        .collect();
     let files: Vec<Output> = outputs.iter().filter(|o| !is_stdout(o.path)).copied().collect();
     if let [first, second, ..] = piped.as_slice() {
         return Err(CliError::Usage(format!(
-            "{} -: stdout is already the output of {}: give one of them a file name",
-            second.option, first.option
+            "{second} -: stdout is already the output of {first}: give one of them a file name"
         )));
     }
-    whipple_model::output::write_all_with(&files, replace()).map_err(|e| CliError::Input(e.to_string()))?;
-    for o in &piped {
+    whipple_model::output::write_all_staged(&files, staged, replace())
+        .map_err(|e| CliError::Input(e.to_string()))?;
+    for table in scratch {
+        let mut out = std::io::stdout().lock();
+        table.copy_to(&mut out).and_then(|()| out.flush()).map_err(stdout_error)?;
+    }
+    for o in outputs.iter().filter(|o| is_stdout(o.path)) {
         print_bytes(o.content)?;
     }
     Ok(!piped.is_empty())

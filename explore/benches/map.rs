@@ -34,7 +34,6 @@ fn setup(x: &str, y: &str) -> (Template, Grid) {
 
 const OPTIONS: Options = Options {
     width_limit: 50.0 * MPH,
-    csv_speed_factor: None,
     scope: None,
 };
 
@@ -163,7 +162,6 @@ fn settling(c: &mut Criterion) {
     ] {
         let options = Options {
             width_limit: 20.0,
-            csv_speed_factor: None,
             scope: Some(scope),
         };
         group.bench_function(name, |b| {

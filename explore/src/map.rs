@@ -42,9 +42,6 @@ pub fn threads() -> usize {
 pub struct Options {
     /// Stable widths are counted up to this speed (base units).
     pub width_limit: f64,
-    /// Also the CSV rows, speeds divided by this factor (base units per
-    /// table unit), when given.
-    pub csv_speed_factor: Option<f64>,
     /// How fast each design settles within these speeds, when given.
     pub scope: Option<Scope>,
 }
@@ -56,17 +53,43 @@ pub struct Map {
     pub grid: Grid,
     /// The outcomes, row by row: `cells[j * x.steps + i]` is at `x.value(i)`, `y.value(j)`.
     pub cells: Vec<Outcome>,
-    /// The CSV text of each row of the grid, when asked for.
-    pub csv_rows: Option<Vec<String>>,
 }
+
+/// Rows of the grid computed (in parallel) between two hand-overs of CSV
+/// text, so that the text held at once does not grow with the map.
+const CSV_BLOCK_ROWS: usize = 32;
 
 impl Map {
     /// Analyses every design of `grid`, the base set's values elsewhere;
     /// `row_done` is called once per finished row (from any thread).
     pub fn compute(template: &Template, grid: Grid, options: Options, row_done: &(dyn Fn() + Sync)) -> Map {
+        Map::computed(template, grid, options, row_done, None)
+    }
+
+    /// [`Map::compute`], also handing the CSV text of each row of the grid
+    /// to `sink` in order (speeds divided by `factor`, base units per table
+    /// unit), a block of rows at a time ([`crate::csv::header`] is the
+    /// file's first line).
+    pub fn compute_with_csv(
+        template: &Template,
+        grid: Grid,
+        options: Options,
+        row_done: &(dyn Fn() + Sync),
+        (factor, sink): (f64, &mut dyn FnMut(&str)),
+    ) -> Map {
+        Map::computed(template, grid, options, row_done, Some((factor, sink)))
+    }
+
+    fn computed(
+        template: &Template,
+        grid: Grid,
+        options: Options,
+        row_done: &(dyn Fn() + Sync),
+        csv: Option<(f64, &mut dyn FnMut(&str))>,
+    ) -> Map {
         let (nx, ny) = (grid.x.steps, grid.y.steps);
         let mut cells: Vec<Outcome> = vec![Err(Blank::Overflow); nx * ny];
-        let mut csv_rows = options.csv_speed_factor.map(|_| vec![String::new(); ny]);
+        let factor = csv.as_ref().map(|c| c.0);
         let row = |j: usize, out: &mut [Outcome], text: Option<&mut String>| {
             let mut values = *template.base();
             values.set(grid.y.field, grid.y.value(j));
@@ -78,7 +101,7 @@ impl Map {
                     Ok(a) => Summary::with_scope(a, options.width_limit, options.scope),
                     Err(e) => Err(*e),
                 };
-                if let (Some(t), Some(factor)) = (text.as_deref_mut(), options.csv_speed_factor) {
+                if let (Some(t), Some(factor)) = (text.as_deref_mut(), factor) {
                     csv::row(
                         t,
                         grid.x.value(i),
@@ -91,22 +114,24 @@ impl Map {
             }
             row_done();
         };
-        match &mut csv_rows {
-            Some(texts) => cells
-                .par_chunks_mut(nx)
-                .zip(texts.par_iter_mut())
-                .enumerate()
-                .for_each(|(j, (out, text))| row(j, out, Some(text))),
+        match csv {
+            Some((_, sink)) => {
+                for (b, block) in cells.chunks_mut(nx * CSV_BLOCK_ROWS).enumerate() {
+                    let mut texts = vec![String::new(); block.len() / nx];
+                    block
+                        .par_chunks_mut(nx)
+                        .zip(texts.par_iter_mut())
+                        .enumerate()
+                        .for_each(|(k, (out, text))| row(b * CSV_BLOCK_ROWS + k, out, Some(text)));
+                    texts.iter().for_each(|t| sink(t));
+                }
+            }
             None => cells
                 .par_chunks_mut(nx)
                 .enumerate()
                 .for_each(|(j, out)| row(j, out, None)),
         }
-        Map {
-            grid,
-            cells,
-            csv_rows,
-        }
+        Map { grid, cells }
     }
 
     /// The outcome at column `i`, row `j`.

@@ -29,24 +29,35 @@ fn schwinn() -> (ParameterSet, Template) {
     (set, t)
 }
 
-fn map(t: &Template, x: &str, y: &str, csv: bool) -> Map {
-    let grid = Grid::new(
+fn grid(t: &Template, x: &str, y: &str) -> Grid {
+    Grid::new(
         Sweep::parse("--x", x, t).unwrap(),
         Sweep::parse("--y", y, t).unwrap(),
     )
-    .unwrap();
-    let options = Options {
-        width_limit: LIMIT,
-        csv_speed_factor: csv.then_some(MPH),
-        scope: None,
-    };
-    Map::compute(t, grid, options, &|| {})
+    .unwrap()
+}
+
+const OPTIONS: Options = Options {
+    width_limit: LIMIT,
+    scope: None,
+};
+
+fn map(t: &Template, x: &str, y: &str) -> Map {
+    Map::compute(t, grid(t, x, y), OPTIONS, &|| {})
+}
+
+/// The map and its whole CSV file, as it streams out (the rows in blocks).
+fn map_csv(t: &Template, x: &str, y: &str) -> (Map, String) {
+    let g = grid(t, x, y);
+    let mut text = csv::header(&g, "mph");
+    let m = Map::compute_with_csv(t, g, OPTIONS, &|| {}, (MPH, &mut |row: &str| text.push_str(row)));
+    (m, text)
 }
 
 #[test]
 fn every_cell_is_the_full_conversion_of_its_values() {
     let (set, t) = schwinn();
-    let m = map(&t, "c_f=-2:4:7", "lambda=-10:30:5", false);
+    let m = map(&t, "c_f=-2:4:7", "lambda=-10:30:5");
     assert_eq!(m.cells.len(), 35);
     for j in 0..5 {
         for i in 0..7 {
@@ -66,7 +77,7 @@ fn every_cell_is_the_full_conversion_of_its_values() {
 #[test]
 fn out_of_range_values_are_blank_cells_with_their_reason() {
     let (_, t) = schwinn();
-    let m = map(&t, "m_f=-5:5:11", "Cf_over_af=-10:50:7", true);
+    let (m, text) = map_csv(&t, "m_f=-5:5:11", "Cf_over_af=-10:50:7");
     let tally = m.tally();
     let blank: usize = tally.blank.iter().map(|b| b.1).sum();
     // m_f < 0 in 5 columns; Cf_over_af < 0 in one row of the other 6.
@@ -81,7 +92,6 @@ fn out_of_range_values_are_blank_cells_with_their_reason() {
         ]
     );
     assert!(matches!(m.at(0, 3), Err(Blank::Invalid(_))));
-    let text = csv::text(&m, "mph").unwrap();
     assert!(
         text.contains("\n-5,0,invalid,,,,,,,,\"field m_f: a mass must not be negative, got -5\",\n"),
         "{text}"
@@ -91,8 +101,7 @@ fn out_of_range_values_are_blank_cells_with_their_reason() {
 #[test]
 fn csv_has_one_row_per_cell_with_the_exact_intervals() {
     let (_, t) = schwinn();
-    let m = map(&t, "c_f=0:2:3", "lambda=5:15:3", true);
-    let text = csv::text(&m, "mph").unwrap();
+    let (m, text) = map_csv(&t, "c_f=0:2:3", "lambda=5:15:3");
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 1 + 9);
     // The header comes first, with no comment before it (pandas, R, spreadsheets).
@@ -122,7 +131,7 @@ fn csv_has_one_row_per_cell_with_the_exact_intervals() {
 fn implausible_designs_are_marked_counted_and_warned_about_in_the_csv() {
     let (_, t) = schwinn();
     // h_r on or below zero in 3 of 5 columns; c_f = 98.4 (2.4 times c_w = 41) in 1 of 2 rows.
-    let m = map(&t, "h_r=-100:100:5", "c_f=0:98.4:2", true);
+    let (m, text) = map_csv(&t, "h_r=-100:100:5", "c_f=0:98.4:2");
     let tally = m.tally();
     assert_eq!(tally.implausible, 3 * 2 + 2);
     assert_eq!(
@@ -132,7 +141,6 @@ fn implausible_designs_are_marked_counted_and_warned_about_in_the_csv() {
     assert!(m.implausible(0, 0).contains(Kind::BelowGround));
     assert!(!m.implausible(4, 0).contains(Kind::BelowGround) && m.implausible(4, 0).is_empty());
     assert!(m.implausible(4, 1).contains(Kind::LongTrail));
-    let text = csv::text(&m, "mph").unwrap();
     let row = |x: &str, y: &str| {
         let start = format!("\n{x},{y},");
         let at = text.find(&start).unwrap_or_else(|| panic!("{start} in {text}"));
@@ -142,7 +150,7 @@ fn implausible_designs_are_marked_counted_and_warned_about_in_the_csv() {
     assert!(row("100", "98.4").contains("c_f = 98.4: the trail is as long as the wheelbase or longer"));
     assert!(row("100", "0").ends_with(','));
     // A steer spring that keeps every speed below sound unstable.
-    let sound = map(&t, "k_psi=-1e30:-1e29:2", "c_f=0:1:2", false);
+    let sound = map(&t, "k_psi=-1e30:-1e29:2", "c_f=0:1:2");
     assert!(sound
         .tally()
         .implausible_by_kind
@@ -187,7 +195,7 @@ fn decode(png: &[u8]) -> Decoded {
 #[test]
 fn the_heat_map_colours_cells_marks_the_base_and_is_deterministic() {
     let (_, t) = schwinn();
-    let m = map(&t, "c_f=-2:4:100", "lambda=-10:30:50", false);
+    let m = map(&t, "c_f=-2:4:100", "lambda=-10:30:50");
     let png = heatmap::png(&m, Metric::MinStableSpeed, &labels(&t, &m), None, SOFTWARE).unwrap();
     let ((w, h), rgb, texts) = decode(&png);
     // 100 columns of 6 pixels, 50 rows of 12, and the margins.
@@ -222,7 +230,7 @@ fn the_heat_map_colours_cells_marks_the_base_and_is_deterministic() {
 #[test]
 fn a_name_outside_latin_1_is_written_in_the_png_as_question_marks() {
     let (_, t) = schwinn();
-    let m = map(&t, "c_f=-2:4:4", "lambda=-10:30:3", false);
+    let m = map(&t, "c_f=-2:4:4", "lambda=-10:30:3");
     let png = heatmap::png(
         &m,
         Metric::Weave,
@@ -244,7 +252,7 @@ fn a_name_outside_latin_1_is_written_in_the_png_as_question_marks() {
 #[test]
 fn implausible_cells_are_hatched_and_a_mask_must_fit_the_map() {
     let (_, t) = schwinn();
-    let m = map(&t, "c_f=-2:4:100", "lambda=-10:30:50", false);
+    let m = map(&t, "c_f=-2:4:100", "lambda=-10:30:50");
     let (left, top, pw, ph) = heatmap::cell_block(&m);
     // The right half of the top row (c_f >= 1, lambda = 30) is implausible.
     let mut mask = vec![false; m.cells.len()];
@@ -270,7 +278,7 @@ fn implausible_cells_are_hatched_and_a_mask_must_fit_the_map() {
 #[test]
 fn the_svg_heat_map_has_labelled_axes_contours_and_one_image_of_cells() {
     let (_, t) = schwinn();
-    let m = map(&t, "c_f=-2:4:100", "lambda=-10:30:50", false);
+    let m = map(&t, "c_f=-2:4:100", "lambda=-10:30:50");
     let svg = heatmap::svg(&m, Metric::MinStableSpeed, &labels(&t, &m), None, SOFTWARE).unwrap();
     assert!(svg.starts_with("<!-- Generated by whipple explore: test -->\n<svg"));
     let texts: Vec<&str> = svg
@@ -553,7 +561,7 @@ fn a_parameter_of_the_tensor_form_varies_the_set_re_expressed_in_it() {
         .starts_with("R_yy is a parameter of the tensor form: the appendix-b set is varied"));
     assert_eq!(tensor.to_design().unwrap(), set.to_design().unwrap());
     let t = tensor.template().unwrap();
-    let m = map(&t, "R_yy=50000:150000:3", "c_f=0:2:3", false);
+    let m = map(&t, "R_yy=50000:150000:3", "c_f=0:2:3");
     let mut changed = tensor.clone();
     changed.values.insert("R_yy".into(), 150_000.0);
     changed.values.insert("c_f".into(), 2.0);
@@ -567,4 +575,21 @@ fn a_parameter_of_the_tensor_form_varies_the_set_re_expressed_in_it() {
         .unwrap_err()
         .to_string();
     assert!(e.starts_with("--x: unknown field for the appendix-b form: w (a parameter of the benchmark form, not of this set's; its parameters: m_r,"), "{e}");
+}
+
+#[test]
+fn csv_rows_stream_in_grid_order_across_blocks() {
+    let (_, t) = schwinn();
+    // 70 rows: more than one block of rows is handed over.
+    let (m, text) = map_csv(&t, "c_f=0:2:3", "lambda=5:15:70");
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 1 + m.cells.len());
+    let g = &m.grid;
+    for (k, line) in lines[1..].iter().enumerate() {
+        let (i, j) = (k % g.x.steps, k / g.x.steps);
+        let mut cols = line.split(',');
+        let x: f64 = cols.next().unwrap().parse().unwrap();
+        let y: f64 = cols.next().unwrap().parse().unwrap();
+        assert_eq!((x, y), (g.x.value(i), g.y.value(j)), "row {k}: {line}");
+    }
 }

@@ -187,6 +187,21 @@ impl Output<'_> {
     /// Writes the content into a new temporary file beside `target`: the
     /// temporary file's path.
     fn write_temporary(&self, target: &Path) -> Result<PathBuf, OutputError> {
+        let (tmp, mut f) = self.create_temporary(target)?;
+        self.content
+            .iter()
+            .try_for_each(|piece| f.write_all(piece))
+            .and_then(|()| f.sync_all())
+            .map_err(|e| {
+                let _ = std::fs::remove_file(&tmp);
+                self.error(format!("cannot write: {e}"))
+            })
+            .map(|()| tmp)
+    }
+
+    /// A new, empty temporary file beside `target` (hidden, named after it
+    /// and this process).
+    fn create_temporary(&self, target: &Path) -> Result<(PathBuf, std::fs::File), OutputError> {
         let mut tmp_name = std::ffi::OsString::from(".");
         tmp_name.push(target.file_name().unwrap_or_default());
         tmp_name.push(format!(".{}.tmp", std::process::id()));
@@ -195,15 +210,113 @@ impl Output<'_> {
             .write(true)
             .create_new(true)
             .open(&tmp)
-            .and_then(|mut f| {
-                self.content.iter().try_for_each(|piece| f.write_all(piece))?;
-                f.sync_all()
-            })
-            .map_err(|e| {
-                let _ = std::fs::remove_file(&tmp);
-                self.error(format!("cannot write: {e}"))
-            })
-            .map(|()| tmp)
+            .map(|f| (tmp, f))
+            .map_err(|e| self.error(format!("cannot write: {e}")))
+    }
+}
+
+/// A file written a piece at a time, for a table too large to hold whole
+/// (a map's CSV): checked as [`write_all`] checks a file, begun as a
+/// temporary file beside its target, filled while the rows are computed,
+/// and put in place by [`write_all_staged`] together with the other
+/// outputs, all or none. Dropped before that, it leaves nothing behind.
+#[derive(Debug)]
+pub struct Staged {
+    option: String,
+    path: PathBuf,
+    /// Where it goes; `None` for a scratch file whose content is copied
+    /// elsewhere (to stdout) at the end.
+    target: Option<PathBuf>,
+    tmp: PathBuf,
+    file: std::io::BufWriter<std::fs::File>,
+    failed: Option<std::io::Error>,
+}
+
+impl Staged {
+    /// Checks `output` (its name, folder and any existing file, with its
+    /// content's first line as the table's header) and starts its
+    /// temporary file with that content.
+    pub fn begin(output: &Output, replace: Replace) -> Result<Staged, OutputError> {
+        let target = output.check(replace)?;
+        let (tmp, file) = output.create_temporary(&target)?;
+        Ok(Staged::started(output, Some(target), tmp, file))
+    }
+
+    /// A scratch file in the system's temporary folder, started with
+    /// `output`'s content, for a table that goes to stdout once complete.
+    pub fn scratch(output: &Output) -> Result<Staged, OutputError> {
+        static SCRATCH: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = SCRATCH.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let name = format!("whipple-scratch-{n}");
+        let (tmp, file) = output.create_temporary(&std::env::temp_dir().join(name))?;
+        Ok(Staged::started(output, None, tmp, file))
+    }
+
+    fn started(output: &Output, target: Option<PathBuf>, tmp: PathBuf, file: std::fs::File) -> Staged {
+        let mut staged = Staged {
+            option: output.option.to_owned(),
+            path: output.path.to_owned(),
+            target,
+            tmp,
+            file: std::io::BufWriter::new(file),
+            failed: None,
+        };
+        output.content.iter().for_each(|piece| staged.push(piece));
+        staged
+    }
+
+    /// Appends `bytes`. A failure (a full disk) is kept and reported when
+    /// the file is put in place; what follows it is dropped.
+    pub fn push(&mut self, bytes: &[u8]) {
+        if self.failed.is_none() {
+            self.failed = self.file.write_all(bytes).err();
+        }
+    }
+
+    /// Whether this is a scratch file ([`Staged::scratch`]).
+    pub fn is_scratch(&self) -> bool {
+        self.target.is_none()
+    }
+
+    /// The option that names it.
+    pub fn option(&self) -> &str {
+        &self.option
+    }
+
+    fn error(&self, problem: impl Into<String>) -> OutputError {
+        OutputError {
+            option: self.option.clone(),
+            path: self.path.clone(),
+            problem: problem.into(),
+        }
+    }
+
+    /// Flushes and syncs the temporary file: any failure while it was
+    /// filled, or now.
+    fn finish(&mut self) -> Result<(), OutputError> {
+        if let Some(e) = self.failed.take() {
+            return Err(self.error(format!("cannot write: {e}")));
+        }
+        self.file
+            .flush()
+            .and_then(|()| self.file.get_ref().sync_all())
+            .map_err(|e| self.error(format!("cannot write: {e}")))
+    }
+
+    /// Copies a finished scratch file's content to `sink`, a buffer at a
+    /// time; a failure to finish it is an error of kind `Other` that says
+    /// which output it was.
+    pub fn copy_to(mut self, sink: &mut dyn Write) -> std::io::Result<()> {
+        self.finish().map_err(std::io::Error::other)?;
+        let mut f = std::fs::File::open(&self.tmp)?;
+        std::io::copy(&mut f, sink).map(drop)
+    }
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        // After its rename this names nothing, and removing fails harmlessly.
+        let _ = std::fs::remove_file(&self.tmp);
     }
 }
 
@@ -280,19 +393,31 @@ pub fn write_all(outputs: &[Output]) -> Result<(), OutputError> {
 /// only when all are written are they renamed into place. A refusal or a
 /// failed write leaves every target as it was.
 pub fn write_all_with(outputs: &[Output], replace: Replace) -> Result<(), OutputError> {
-    let mut targets: Vec<PathBuf> = Vec::with_capacity(outputs.len());
+    write_all_staged(outputs, Vec::new(), replace)
+}
+
+/// [`write_all_with`] for `outputs` and files already `staged` (checked
+/// when they were begun; scratch files are left to the caller): all are
+/// put in place, or none.
+pub fn write_all_staged(outputs: &[Output], mut staged: Vec<Staged>, replace: Replace) -> Result<(), OutputError> {
+    staged.retain(|s| !s.is_scratch());
+    let mut targets: Vec<PathBuf> = staged.iter().filter_map(|s| s.target.clone()).collect();
     for a in outputs {
         let target = a.check(replace)?;
         if let Some(k) = targets.iter().position(|t| same_file(t, &target)) {
+            let other = match staged.get(k) {
+                Some(s) => s.option.as_str(),
+                None => outputs[k - staged.len()].option,
+            };
             return Err(a.error(format!(
-                "is also the file of {}: give each output its own name",
-                outputs[k].option
+                "is also the file of {other}: give each output its own name"
             )));
         }
         targets.push(target);
     }
-    let mut temporaries: Vec<PathBuf> = Vec::with_capacity(outputs.len());
-    for (o, target) in outputs.iter().zip(&targets) {
+    staged.iter_mut().try_for_each(Staged::finish)?;
+    let mut temporaries: Vec<PathBuf> = staged.iter().map(|s| s.tmp.clone()).collect();
+    for (o, target) in outputs.iter().zip(&targets[staged.len()..]) {
         match o.write_temporary(target) {
             Ok(tmp) => temporaries.push(tmp),
             Err(e) => {
@@ -301,12 +426,16 @@ pub fn write_all_with(outputs: &[Output], replace: Replace) -> Result<(), Output
             }
         }
     }
-    for (k, (o, target)) in outputs.iter().zip(&targets).enumerate() {
+    for (k, target) in targets.iter().enumerate() {
         if let Err(e) = std::fs::rename(&temporaries[k], target) {
             temporaries[k..]
                 .iter()
                 .for_each(|t| drop(std::fs::remove_file(t)));
-            return Err(o.error(format!("cannot write: {e}")));
+            let problem = format!("cannot write: {e}");
+            return Err(match staged.get(k) {
+                Some(s) => s.error(problem),
+                None => outputs[k - staged.len()].error(problem),
+            });
         }
     }
     Ok(())

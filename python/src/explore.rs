@@ -96,7 +96,6 @@ pub fn explore<'py>(
     let limit = width_limit(max_speed, units)?;
     let options = Options {
         width_limit: limit,
-        csv_speed_factor: None,
         scope: None,
     };
     let map = py.detach(|| Map::compute(&template, grid, options, &|| ()));

@@ -117,7 +117,6 @@ pub async fn map(Body(req): Body<MapRequest>) -> Result<Json<Value>, ApiError> {
     }
     let options = Options {
         width_limit: limit * factor,
-        csv_speed_factor: None,
         scope: None,
     };
     let map = tokio::task::spawn_blocking(move || Map::compute(&template, grid, options, &|| {}))

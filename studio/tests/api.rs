@@ -305,7 +305,6 @@ async fn the_map_is_the_explore_kernels() {
     .unwrap();
     let options = Options {
         width_limit: 50.0 * 17.6,
-        csv_speed_factor: None,
         scope: None,
     };
     let map = Map::compute(&template, grid, options, &|| {});

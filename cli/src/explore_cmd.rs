@@ -373,9 +373,13 @@ pub fn explore(args: ExploreArgs) -> Result<(), CliError> {
     };
     let start = Instant::now();
     let map = with_progress(grid.y.steps as u64, |tick| match &mut table {
-        Some(t) => Map::compute_with_csv(&template, grid, options, tick, (factor, &mut |row: &str| {
-            t.push(row.as_bytes())
-        })),
+        Some(t) => Map::compute_with_csv(
+            &template,
+            grid,
+            options,
+            tick,
+            (factor, &mut |row: &str| t.push(row.as_bytes())),
+        ),
         None => Map::compute(&template, grid, options, tick),
     });
     let computed = start.elapsed();

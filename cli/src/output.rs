@@ -87,7 +87,10 @@ pub fn write_all_staged(outputs: &[Output], staged: Vec<Staged>) -> Result<bool,
         .map_err(|e| CliError::Input(e.to_string()))?;
     for table in scratch {
         let mut out = std::io::stdout().lock();
-        table.copy_to(&mut out).and_then(|()| out.flush()).map_err(stdout_error)?;
+        table
+            .copy_to(&mut out)
+            .and_then(|()| out.flush())
+            .map_err(stdout_error)?;
     }
     for o in outputs.iter().filter(|o| is_stdout(o.path)) {
         print_bytes(o.content)?;

@@ -399,7 +399,11 @@ pub fn write_all_with(outputs: &[Output], replace: Replace) -> Result<(), Output
 /// [`write_all_with`] for `outputs` and files already `staged` (checked
 /// when they were begun; scratch files are left to the caller): all are
 /// put in place, or none.
-pub fn write_all_staged(outputs: &[Output], mut staged: Vec<Staged>, replace: Replace) -> Result<(), OutputError> {
+pub fn write_all_staged(
+    outputs: &[Output],
+    mut staged: Vec<Staged>,
+    replace: Replace,
+) -> Result<(), OutputError> {
     staged.retain(|s| !s.is_scratch());
     let mut targets: Vec<PathBuf> = staged.iter().filter_map(|s| s.target.clone()).collect();
     for a in outputs {

@@ -72,10 +72,12 @@ pub fn stage(output: &Output) -> Result<Staged, CliError> {
 /// in place or none, then whatever goes to stdout; whether stdout was taken.
 pub fn write_all_staged(outputs: &[Output], staged: Vec<Staged>) -> Result<bool, CliError> {
     let (scratch, staged): (Vec<Staged>, Vec<Staged>) = staged.into_iter().partition(Staged::is_scratch);
-    let piped: Vec<&str> = scratch
+    // In the order of the command line's outputs: the files, then tables.
+    let piped: Vec<String> = outputs
         .iter()
-        .map(Staged::option)
-        .chain(outputs.iter().filter(|o| is_stdout(o.path)).map(|o| o.option))
+        .filter(|o| is_stdout(o.path))
+        .map(|o| o.option.to_owned())
+        .chain(scratch.iter().map(|s| s.option().to_owned()))
         .collect();
     let files: Vec<Output> = outputs.iter().filter(|o| !is_stdout(o.path)).copied().collect();
     if let [first, second, ..] = piped.as_slice() {

@@ -16,6 +16,7 @@
 //! let template = preset("schwinn-varsity").unwrap().set.template().unwrap();
 //! let x = Sweep::parse("--x", "c_f=-2:4:20", &template).unwrap();
 //! let y = Sweep::parse("--y", "lambda=-10:30:20", &template).unwrap();
+//! let options = Options { width_limit: 50.0 * 17.6, scope: None };
 //! let map = Map::compute(&template, Grid::new(x, y).unwrap(), options, &|| {});
 //! let stable = map.cells.iter().filter(|c| c.as_ref().is_ok_and(|s| Metric::MinStableSpeed.value(s).is_some()));
 //! assert!(stable.count() > 0);

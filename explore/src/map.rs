@@ -55,6 +55,10 @@ pub struct Map {
     pub cells: Vec<Outcome>,
 }
 
+/// Where a map's CSV rows go: the speeds' factor (base units per table
+/// unit) and the sink that takes each row's text in order.
+pub type CsvSink<'a> = (f64, &'a mut dyn FnMut(&str));
+
 /// Rows of the grid computed (in parallel) between two hand-overs of CSV
 /// text, so that the text held at once does not grow with the map.
 const CSV_BLOCK_ROWS: usize = 32;
@@ -75,9 +79,9 @@ impl Map {
         grid: Grid,
         options: Options,
         row_done: &(dyn Fn() + Sync),
-        (factor, sink): (f64, &mut dyn FnMut(&str)),
+        csv: CsvSink,
     ) -> Map {
-        Map::computed(template, grid, options, row_done, Some((factor, sink)))
+        Map::computed(template, grid, options, row_done, Some(csv))
     }
 
     fn computed(
@@ -85,7 +89,7 @@ impl Map {
         grid: Grid,
         options: Options,
         row_done: &(dyn Fn() + Sync),
-        csv: Option<(f64, &mut dyn FnMut(&str))>,
+        csv: Option<CsvSink>,
     ) -> Map {
         let (nx, ny) = (grid.x.steps, grid.y.steps);
         let mut cells: Vec<Outcome> = vec![Err(Blank::Overflow); nx * ny];

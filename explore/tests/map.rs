@@ -101,7 +101,7 @@ fn out_of_range_values_are_blank_cells_with_their_reason() {
 #[test]
 fn csv_has_one_row_per_cell_with_the_exact_intervals() {
     let (_, t) = schwinn();
-    let (m, text) = map_csv(&t, "c_f=0:2:3", "lambda=5:15:3");
+    let (_, text) = map_csv(&t, "c_f=0:2:3", "lambda=5:15:3");
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 1 + 9);
     // The header comes first, with no comment before it (pandas, R, spreadsheets).

@@ -210,7 +210,10 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         // Help and version go to stdout through the same writer as every report.
         Err(e) if !e.use_stderr() => return exit(output::print(&e.render().to_string())),
-        Err(e) => e.exit(),
+        Err(e) => {
+            output::diagnostic(&one_line(&e));
+            return ExitCode::from(EXIT_USAGE);
+        }
     };
     output::set_force(cli.force);
     match cli.command {
@@ -231,6 +234,21 @@ fn main() -> ExitCode {
         Command::Uncertainty(args) => uncertainty_cmd::main(&args),
         command => exit(run(command)),
     }
+}
+
+/// clap's refusal as one line, as every error is: its message with the
+/// parts clap puts on lines of their own joined (a tip after `;`), without
+/// the usage and the pointer to `--help`.
+fn one_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let joined = text
+        .split("\n\n")
+        .filter(|p| !p.starts_with("Usage:") && !p.starts_with("For more information"))
+        .map(|p| p.split_whitespace().collect::<Vec<_>>().join(" "))
+        .filter(|p| !p.is_empty())
+        .collect::<Vec<_>>()
+        .join("; ");
+    joined.strip_prefix("error: ").unwrap_or(&joined).to_owned()
 }
 
 /// Every command but `diff`.

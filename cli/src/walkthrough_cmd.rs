@@ -22,7 +22,9 @@ pub enum DocumentFormat {
 /// The command's options.
 #[derive(Args)]
 pub struct WalkthroughArgs {
-    /// Output format.
+    /// Output format: required, unlike the other commands' text default, as
+    /// the walkthrough is a document in three equally usual forms (a page,
+    /// Markdown, LaTeX) and none of them is a terminal's report.
     #[arg(long, value_enum)]
     format: DocumentFormat,
     /// Write to FILE (atomically) instead of standard output (`-`).

@@ -323,6 +323,11 @@ fn options_that_would_do_nothing_or_are_malformed_are_refused_whether_used_or_no
         assert_eq!(out.status.code(), Some(2), "{refused:?}: {err}");
         assert!(out.stdout.is_empty(), "{refused:?}");
         assert!(err.contains(names), "{refused:?} should name {names}: {err}");
+        // One line, whether the command or clap refused it.
+        assert!(
+            err.starts_with("whipple: ") && err.lines().count() == 1,
+            "{refused:?}: {err}"
+        );
         let out = whipple(works);
         assert!(
             out.status.success(),

@@ -62,17 +62,16 @@ def test_eigenvalues_match_bicycleparameters(shipped):
 def test_the_text_file_and_the_object_are_the_same_bicycle(shipped, bp_data):
     for name, b in shipped.items():
         path = bp_data / "bicycles" / name / "Parameters" / f"{name}Benchmark.txt"
-        if name == "Rigid":  # its extra bodies: the file must say ignore_unsupported
-            with pytest.raises(ValueError, match="IGxx"):
-                whipple.Bicycle.from_file(str(path))
-            with pytest.raises(ValueError, match="ignore_unsupported"):
-                whipple.Bicycle.from_bicycleparameters(b)
-            continue
+        # Rigid's split fork (G and S beside H) is read as its front frame H,
+        # from the file and from the object alike.
         from_file = whipple.Bicycle.from_file(str(path))
         from_object = whipple.Bicycle.from_bicycleparameters(b, ignore_unsupported=True)
         a, b2 = from_file.stability().stable_intervals, from_object.stability().stable_intervals
         flat = lambda ivs: [x if x is not None else -1.0 for iv in ivs for x in iv]  # noqa: E731
         assert flat(a) == pytest.approx(flat(b2), rel=1e-12), name
+    # Rigid needs no ignore_unsupported any more: nothing of it is left out.
+    rigid = lambda **kw: whipple.Bicycle.from_bicycleparameters(shipped["Rigid"], **kw)  # noqa: E731
+    assert rigid().stability().stable_intervals == rigid(ignore_unsupported=True).stability().stable_intervals
 
 
 def test_standard_deviations_are_kept(shipped):

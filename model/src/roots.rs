@@ -30,8 +30,12 @@ use num_bigint::{BigInt, Sign};
 use num_integer::Integer;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
-/// `m 2^e`, in steps so that no intermediate power of two overflows.
-fn ldexp(m: f64, e: i64) -> f64 {
+/// `m 2^e`: one multiplication by an exact power of two where `2^e` is a
+/// normal number, else in steps so that no intermediate power overflows.
+pub(crate) fn ldexp(m: f64, e: i64) -> f64 {
+    if (-1022..=1023).contains(&e) {
+        return m * f64::from_bits(((e + 1023) as u64) << 52);
+    }
     let mut x = m;
     let mut e = e.clamp(-2200, 2200);
     while e > 1000 {

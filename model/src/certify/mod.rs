@@ -201,20 +201,7 @@ pub fn analyse(values: &FormValues, model: &SpeedModel) -> Result<Certified, Vio
     })
 }
 
-/// `m 2^e` without overflow in the intermediate powers.
+/// `m 2^e` ([`crate::roots::ldexp`]).
 pub(crate) fn ldexp(m: f64, e: i32) -> f64 {
-    if (-1022..=1023).contains(&e) {
-        return m * f64::from_bits(((e + 1023) as u64) << 52);
-    }
-    let mut x = m;
-    let mut e = e.clamp(-2200, 2200);
-    while e > 1000 {
-        x *= 2f64.powi(1000);
-        e -= 1000;
-    }
-    while e < -1000 {
-        x *= 2f64.powi(-1000);
-        e += 1000;
-    }
-    x * 2f64.powi(e)
+    crate::roots::ldexp(m, e.into())
 }

@@ -2,6 +2,7 @@
 //! given directly), validated and converted once.
 
 use std::path::Path;
+use std::sync::OnceLock;
 use whipple_model::certify::Certified;
 use whipple_model::hurwitz;
 use whipple_model::hurwitz::Interval;
@@ -46,6 +47,9 @@ pub struct Source {
     pub set: ParameterSet,
     /// The set converted: the design, its finite model, notes, warnings.
     pub conversion: Conversion,
+    /// [`Source::certified`], computed once: every report of this source
+    /// (and each call of a Python `Bicycle`'s `stability()`) shares it.
+    certified: OnceLock<Certified>,
 }
 
 impl SourceError {
@@ -78,6 +82,7 @@ impl Source {
             description: p.source.to_owned(),
             set: p.set,
             conversion,
+            certified: OnceLock::new(),
         })
     }
 
@@ -99,6 +104,7 @@ impl Source {
             description,
             set,
             conversion,
+            certified: OnceLock::new(),
         })
     }
 
@@ -106,10 +112,14 @@ impl Source {
     /// ([`whipple_model::certify`]): the one answer every report gives.
     pub fn certified(&self) -> Certified {
         let model = &self.conversion.model;
-        // The set converted once already, so it converts again.
-        self.set
-            .certify(model)
-            .unwrap_or_else(|_| Certified::uncertified(hurwitz::analyse(model)))
+        self.certified
+            .get_or_init(|| {
+                // The set converted once already, so it converts again.
+                self.set
+                    .certify(model)
+                    .unwrap_or_else(|_| Certified::uncertified(hurwitz::analyse(model)))
+            })
+            .clone()
     }
 
     /// The parameters' warnings and one for stable speeds faster than sound.

@@ -193,7 +193,7 @@ pub fn canonical(
     let speeds = requested_speeds(speeds)?;
     // Only the closed form is reported here: no eigenvalue cross-check.
     let report = CanonicalReport::new(source, &speeds)?;
-    let h = &report.hurwitz;
+    let h = &report.certified.hurwitz;
     let mut stdout_taken = false;
     if let Some(path) = plot_file {
         let grid: Vec<f64> = (0..=200).map(|i| f64::from(i) * 0.05).collect();

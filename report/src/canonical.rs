@@ -12,7 +12,6 @@ use serde_json::{json, Value};
 use std::io::Write;
 use whipple_model::benchmark::Canonical;
 use whipple_model::certify::Certified;
-use whipple_model::hurwitz::Hurwitz;
 use whipple_model::number::fixed;
 use whipple_model::plausibility::Warning;
 use whipple_model::system::Complex;
@@ -30,9 +29,8 @@ pub struct CanonicalReport<'a> {
     pub canonical: Canonical,
     /// The eigenvalues at each requested speed (m/s).
     pub eigenvalues: Vec<(f64, [Complex; 4])>,
-    /// The closed-form analysis, certified (no eigenvalue cross-check).
-    pub hurwitz: Hurwitz,
-    /// How it was certified (its `hurwitz` is the one above).
+    /// The closed-form analysis, certified (no eigenvalue cross-check),
+    /// and how it was certified.
     pub certified: Certified,
     /// Base speed units per m/s.
     pub to_base: f64,
@@ -52,13 +50,11 @@ impl<'a> CanonicalReport<'a> {
         check_speeds(&model, "--speeds", speeds, to_base, "m/s")?;
         let eigenvalues = eigen::series(source, "--speeds", speeds, to_base, "m/s")?;
         let certified = source.certified();
-        let hurwitz = certified.hurwitz.clone();
         Ok(CanonicalReport {
             source,
             canonical,
             eigenvalues,
-            warnings: source.warnings(&hurwitz.intervals),
-            hurwitz,
+            warnings: source.warnings(&certified.hurwitz.intervals),
             certified,
             to_base,
             uncertainty: file_spread(source),
@@ -92,7 +88,7 @@ impl<'a> CanonicalReport<'a> {
 
     /// Every key of [`Self::json_value`], the eigenvalues an empty array.
     fn json_without_eigenvalues(&self) -> Value {
-        let (source, h) = (self.source, &self.hurwitz);
+        let (source, h) = (self.source, &self.certified.hurwitz);
         let units = source.set.units;
         let m = |a: [[f64; 2]; 2]| json!([a[0], a[1]]);
         let mut v = json!({
@@ -166,7 +162,7 @@ impl<'a> CanonicalReport<'a> {
 
     /// Writes [`Self::text`] to `w`, a line of eigenvalues at a time.
     pub fn write_text(&self, w: &mut dyn Write) -> std::io::Result<()> {
-        let (source, h) = (self.source, &self.hurwitz);
+        let (source, h) = (self.source, &self.certified.hurwitz);
         let mut o = format!("whipple canonical: {} ({})\n", source.name, source.description);
         o += &format!(
             "model: {}; roll phi (= chi_r) and steer delta (= -psi), right positive; SI form\n\
